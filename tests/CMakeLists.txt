@@ -5,9 +5,12 @@ include(GoogleTest)
 # it skip with a message when it is absent.
 set(TOILE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 
-function(toile_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE toile::core toile_warnings GTest::gtest_main
+# toile_module_test(NAME LIBRARIES lib... SOURCES file...): a test program
+# that links only the libraries it names.
+function(toile_module_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LIBRARIES;SOURCES")
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} toile_warnings GTest::gtest_main
                         nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
@@ -15,6 +18,11 @@ function(toile_test name)
     TOILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TOILE_CLI="$<TARGET_FILE:toile>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# toile_test(NAME file...): a test program of the image-to-sim core.
+function(toile_test name)
+  toile_module_test(${name} LIBRARIES toile::core SOURCES ${ARGN})
 endfunction()
 
 toile_test(image_tests image/hsi_test.cpp image/image_io_test.cpp image/shading_test.cpp)
@@ -25,4 +33,8 @@ toile_test(mapping_tests mapping/region_test.cpp mapping/fabric_test.cpp
 toile_test(cli_tests cli/cli_test.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/pattern/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/mesh/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/collide/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/avatar/tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render/tests.cmake OPTIONAL)
 add_dependencies(cli_tests toile)

@@ -1,6 +1,17 @@
-# The core library: no Qt, no GUI code.
+# The core libraries: no Qt, no GUI code. One static library per group of
+# modules, so that each links only what it uses (DESIGN.md: mesh ← collide ←
+# sim ← drape; render stands alone).
+add_library(toile_base file_io.cpp)
+target_include_directories(toile_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(toile_base PRIVATE toile_warnings)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/mesh/sources.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/collide/sources.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/avatar/sources.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render/sources.cmake OPTIONAL)
+
+# image, warp, mapping, pattern, sim.
 add_library(toile_core
-  file_io.cpp
   image/color.cpp
   image/hsi.cpp
   image/image_io.cpp
@@ -25,6 +36,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/pattern/sources.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sources.cmake)
 target_include_directories(toile_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(toile_core
-  PUBLIC toile::opencv TBB::tbb
+  PUBLIC toile_base toile_collide toile::opencv TBB::tbb
   PRIVATE toile_warnings pugixml::pugixml nlohmann_json::nlohmann_json)
 target_link_libraries(toile_core PUBLIC Eigen3::Eigen)

@@ -12,7 +12,7 @@
 
 #include "toile/sim/cloth_model.hpp"
 #include "toile/sim/cloth_state.hpp"
-#include "toile/sim/collider.hpp"
+#include "toile/collide/collider.hpp"
 #include "toile/sim/fabric_properties.hpp"
 
 namespace toile {

@@ -13,7 +13,7 @@
 
 #include "toile/sim/cloth_model.hpp"
 #include "toile/sim/cloth_solver.hpp"
-#include "toile/sim/collider.hpp"
+#include "toile/collide/collider.hpp"
 #include "toile/sim/fabric_properties.hpp"
 
 namespace toile {

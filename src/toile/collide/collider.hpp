@@ -6,7 +6,7 @@
 // applies friction there. Velocities follow from the corrected positions, so
 // a contact that stops a particle also stops its velocity (Müller et al. 2007,
 // "Position based dynamics"). The body collider (octree over the body's
-// triangles, continuous point–triangle test, paper-notes §4.1) plugs in here.
+// triangles, continuous point–triangle test, paper-notes §4.1) is one.
 
 #include <span>
 

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "toile/sim/collider.hpp"
+#include "toile/collide/collider.hpp"
 
 namespace toile {
 namespace {

@@ -1,4 +1,4 @@
-#include "toile/sim/collider.hpp"
+#include "toile/collide/collider.hpp"
 
 namespace toile {
 

@@ -1,0 +1,1 @@
+toile_module_test(collide_tests LIBRARIES toile_collide SOURCES collide/plane_collider_test.cpp)
