@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <limits>
 #include <optional>
 #include <string>
 
@@ -12,9 +11,8 @@
 
 #include "cli/commands.hpp"
 #include "toile/error.hpp"
-#include "toile/file_io.hpp"
 #include "toile/pattern/cloth_format.hpp"
-#include "toile/pattern/garmentcode.hpp"
+#include "toile/pattern/pattern_file.hpp"
 #include "toile/pattern/pattern_json.hpp"
 #include "toile/pattern/sample_garments.hpp"
 
@@ -36,39 +34,9 @@ Format format_of(const std::string& path) {
   return Format::kJson;
 }
 
-// A pattern file as garments with outlines, and the .cloth form when the file
-// is one (its grid is then the file's own).
-struct Loaded {
-  Pattern pattern;
-  std::optional<ClothFile> cloth;
-};
-
-Loaded load_any(const std::string& path) {
-  switch (format_of(path)) {
-    case Format::kCloth: {
-      Loaded l{{}, load_cloth(path)};
-      for (const ClothGarment& g : l.cloth->garments) {
-        try {
-          l.pattern.garments.push_back(cloth_to_garment(g, l.cloth->grid_cm));
-          // As the JSON readers do: structure checked, seam lengths reported by info.
-          validate_garment(l.pattern.garments.back(), std::numeric_limits<double>::infinity());
-        } catch (const InputError& e) {
-          throw InputError(path + ": " + e.what());
-        }
-      }
-      return l;
-    }
-    case Format::kJson:
-      break;
-  }
-  const std::string text = read_file(path);
-  return {looks_like_garmentcode(text) ? import_garmentcode(text, path)
-                                       : parse_pattern_json(text, path),
-          std::nullopt};
-}
-
 int run_info(const std::string& path, double grid_cm, bool json) {
-  const Loaded loaded = load_any(path);
+  format_of(path);  // an unknown extension is a usage error (exit code 2)
+  const PatternFile loaded = load_pattern_file(path);
   const double h = loaded.cloth ? loaded.cloth->grid_cm : grid_cm;
   nlohmann::json out;
   out["file"] = path;
@@ -175,7 +143,8 @@ void save_any(const Pattern& pattern, const std::string& out, double grid_cm) {
 int run_convert(const std::string& in, const std::string& out, double grid_cm) {
   // The readers have validated the garments; seams may differ in length on
   // purpose (gathers), which `info` reports.
-  const Loaded loaded = load_any(in);
+  format_of(in);  // an unknown extension is a usage error (exit code 2)
+  const PatternFile loaded = load_pattern_file(in);
   if (loaded.cloth && format_of(out) == Format::kCloth) {
     save_cloth(*loaded.cloth, out);  // .cloth to .cloth: the file as it is
   } else {
