@@ -19,3 +19,7 @@ foreach(module core imgproc imgcodecs)
   target_link_libraries(toile_opencv INTERFACE ${OpenCV_${module}_LIBRARY})
 endforeach()
 add_library(toile::opencv ALIAS toile_opencv)
+
+# Offscreen rendering (render/): glvnd's libOpenGL and libEGL, with Mesa's
+# EGL and llvmpipe behind them where there is no GPU.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
