@@ -1,0 +1,137 @@
+#pragma once
+// The body collider (paper-notes §4.1): the cloth's particles against a
+// closed, outward-wound triangle mesh of the body. Candidate triangles come
+// from the octree (Octree); each is tested with Provot's continuous
+// point–plane test (Eq. 7–9) and the inside test at the crossing time, then,
+// without a crossing, by proximity to the closest point. The response is
+// positional, like PlaneCollider's: the particle goes onto the surface plus
+// the offset, its inward motion is removed, and Coulomb friction acts on its
+// tangential displacement (Macklin et al. 2014). Inside/outside comes from
+// angle-weighted pseudonormals (Bærentzen & Aanæs 2005, "Signed distance
+// computation using the angle weighted pseudonormal").
+//
+// Speed: each particle keeps the candidate list of a box grown by
+// cache_margin around its swept box, and reuses it while later swept boxes
+// stay inside; a particle proved outside at the end of one call (its next
+// `previous` is the position this collider left it at) needs no inside
+// search in the next. Results do not depend on the cache or on the threads:
+// the brute-force mode (every triangle tested) gives the same positions.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "toile/collide/collider.hpp"
+#include "toile/collide/octree.hpp"
+#include "toile/collide/point_triangle.hpp"
+#include "toile/mesh/triangle_mesh.hpp"
+
+namespace toile {
+
+struct BodyColliderSettings {
+  bool use_octree = true;  ///< false: the brute-force reference, every triangle tested
+  /// The body's (skin's) Coulomb coefficient. A contact uses the geometric
+  /// mean sqrt(friction · contact.friction) with the fabric's: symmetric,
+  /// and zero when either surface is frictionless.
+  double friction = 0.5;
+  /// m kept between cloth and body in addition to contact.offset
+  /// (commercial tools keep ~3 mm).
+  double skin_offset = 0.003;
+  /// m around a particle's swept box that its cached candidate list covers.
+  double cache_margin = 0.01;
+  /// m around a particle whose inside/outside is not known (first call, or
+  /// moved by someone else since this collider's last call) searched for the
+  /// nearest surface; a particle deeper inside than this is not recovered.
+  double inside_search = 0.02;
+};
+
+struct CollisionCounters {
+  std::int64_t calls = 0;             ///< resolve() calls
+  std::int64_t particle_queries = 0;  ///< particles examined (inverse mass > 0)
+  std::int64_t cache_hits = 0;        ///< of those, served by their cached candidate list
+  std::int64_t triangle_tests = 0;    ///< candidate triangles examined (bounding box test included)
+  std::int64_t contacts = 0;          ///< particles moved
+};
+
+class BodyCollider final : public Collider {
+ public:
+  /// `body`: closed, outward-wound (counter-clockwise seen from outside),
+  /// in metres; it must outlive the collider. Throws InputError for an
+  /// invalid mesh or negative settings.
+  BodyCollider(const TriangleMesh& body, const BodyColliderSettings& settings = {});
+
+  /// Per particle with inverse mass > 0, in parallel (TBB; each particle on
+  /// its own, so the result does not depend on scheduling), with
+  /// offset = contact.offset + skin_offset:
+  ///  1. a particle whose side is not known and lies inside the body (within
+  ///     inside_search of the surface) goes out along its nearest surface;
+  ///  2. else the earliest crossing, from outside, of a triangle's plane at
+  ///     a point inside that triangle (Provot's Eq. 9) puts it `offset` above
+  ///     that triangle's plane;
+  ///  3. else a predicted point nearer than `offset` to the surface (either
+  ///     side) goes to the closest surface point + offset along the normal.
+  /// Friction then cancels a tangential displacement (from `previous`)
+  /// shorter than μ·depth and shortens a longer one by μ·depth, depth being
+  /// how far the particle was moved along the normal. Not to be called from
+  /// two threads at once (the per-particle caches are shared).
+  void resolve(std::span<const Eigen::Vector3d> previous, std::span<Eigen::Vector3d> predicted,
+               std::span<const double> inverse_masses, const ContactParams& contact) const override;
+
+  /// Totals since construction or the last reset_counters().
+  CollisionCounters counters() const;
+  void reset_counters() const;
+
+  /// Signed distance (m) from p to the body surface, negative inside (the
+  /// sign of (p − closest point) · the angle-weighted pseudonormal of the
+  /// face, edge or vertex the closest point lies on), searched within
+  /// `max_distance` (m): +max_distance when no surface is nearer.
+  double signed_distance(const Eigen::Vector3d& p, double max_distance) const;
+
+  const Octree& octree() const { return octree_; }
+  const BodyColliderSettings& settings() const { return settings_; }
+
+ private:
+  struct Triangle {
+    Eigen::Vector3d a, b, c;
+    Eigen::Vector3d normal;                      ///< unit (zero for a degenerate triangle)
+    std::array<Eigen::Vector3d, 3> edge_normal;  ///< pseudonormals of ab, bc, ca
+    std::array<int, 3> vertex;
+  };
+  struct Nearest {
+    int triangle = -1;
+    Eigen::Vector3d point;
+    double distance2 = 0.0;
+    Eigen::Vector3d pseudonormal;
+  };
+  struct ParticleCache {
+    Eigen::AlignedBox3d box;  ///< empty: nothing cached
+    std::vector<int> candidates;
+    Eigen::Vector3d left_at = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  };
+  struct Tally;
+
+  bool box_overlaps(int triangle, const Eigen::AlignedBox3d& box) const;
+  template <class Visit>
+  void for_each_candidate(const ParticleCache& cache, Visit&& visit) const;
+  Eigen::Vector3d pseudonormal(int triangle, TriangleFeature feature) const;
+  void resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3d& p, double offset,
+                        double friction, ParticleCache& cache, Tally& tally) const;
+
+  const TriangleMesh* body_;
+  BodyColliderSettings settings_;
+  Octree octree_;
+  std::vector<Triangle> triangles_;
+  std::vector<Eigen::Vector3d> vertex_normals_;
+  // Each triangle's bounding box, grown by 1 µm, as arrays for a fast first test.
+  std::vector<double> lo_x_, lo_y_, lo_z_, hi_x_, hi_y_, hi_z_;
+  mutable std::vector<ParticleCache> caches_;
+  mutable std::atomic<std::int64_t> calls_{0}, queries_{0}, hits_{0}, tests_{0}, contacts_{0};
+};
+
+}  // namespace toile
