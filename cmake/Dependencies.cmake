@@ -20,6 +20,9 @@ foreach(module core imgproc imgcodecs)
 endforeach()
 add_library(toile::opencv ALIAS toile_opencv)
 
+# Assimp reads the mesh formats of 3D tools (mesh/mesh_import.cpp).
+find_package(assimp CONFIG REQUIRED)
+
 # Offscreen rendering (render/): glvnd's libOpenGL and libEGL, with Mesa's
 # EGL and llvmpipe behind them where there is no GPU.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

@@ -1,1 +1,2 @@
-toile_module_test(mesh_tests LIBRARIES toile_mesh SOURCES mesh/triangle_mesh_test.cpp)
+toile_module_test(mesh_tests LIBRARIES toile_mesh assimp::assimp
+  SOURCES mesh/triangle_mesh_test.cpp mesh/mesh_check_test.cpp mesh/mesh_io_test.cpp)

@@ -15,8 +15,8 @@ using V = Eigen::Vector3d;
 // angle-weighted normal is the diagonal whatever the faces' triangulation.
 TEST(VertexNormals, CubeCornerIsTheDiagonalWhateverTheSplit) {
   TriangleMesh m;
-  m.positions = {V(0, 0, 0), V(1, 0, 0), V(1, 1, 0), V(0, 1, 0), V(0, 0, 1), V(0, 1, 1),
-                 V(1, 0, 1)};
+  m.positions = {V(0, 0, 0), V(1, 0, 0), V(1, 1, 0), V(0, 1, 0),
+                 V(0, 0, 1), V(0, 1, 1), V(1, 0, 1)};
   // Faces at the origin, seen from outside the cube [0,1]³ (outward −x, −y, −z).
   m.triangles = {{0, 2, 1}, {0, 3, 2},  // z = 0, split into two
                  {0, 4, 5}, {0, 5, 3},  // x = 0, split into two

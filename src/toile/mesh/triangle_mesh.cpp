@@ -51,8 +51,8 @@ void validate_mesh(const TriangleMesh& mesh, const std::string& what) {
     const auto& t = mesh.triangles[i];
     for (int v : t) {
       if (v < 0 || static_cast<std::size_t>(v) >= n) {
-        fail("triangle " + std::to_string(i) + " refers to vertex " + std::to_string(v) +
-             " of " + std::to_string(n));
+        fail("triangle " + std::to_string(i) + " refers to vertex " + std::to_string(v) + " of " +
+             std::to_string(n));
       }
     }
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {

@@ -13,10 +13,10 @@
 namespace toile {
 
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> positions;   ///< m
+  std::vector<Eigen::Vector3d> positions;     ///< m
   std::vector<std::array<int, 3>> triangles;  ///< counter-clockwise seen from outside
-  std::vector<Eigen::Vector3d> normals;     ///< empty, or one unit normal per vertex
-  std::vector<Eigen::Vector2d> uvs;         ///< empty, or one texture coordinate per vertex
+  std::vector<Eigen::Vector3d> normals;       ///< empty, or one unit normal per vertex
+  std::vector<Eigen::Vector2d> uvs;           ///< empty, or one texture coordinate per vertex
 
   int vertex_count() const { return static_cast<int>(positions.size()); }
   int triangle_count() const { return static_cast<int>(triangles.size()); }
