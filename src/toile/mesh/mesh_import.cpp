@@ -136,7 +136,7 @@ TriangleMesh weld(const Soup& soup, int& dropped) {
 /// Three significant digits, without an exponent for the large numbers that
 /// millimetre files have.
 std::string three_digits(double x) {
-  if (std::abs(x) >= 1000.0) return std::to_string(std::llround(x));
+  if (std::abs(x) >= 100.0) return std::to_string(std::llround(x));
   std::ostringstream s;
   s.precision(3);
   s << x;
