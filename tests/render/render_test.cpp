@@ -325,6 +325,26 @@ TEST_F(Render, SameSceneTwiceGivesIdenticalPixels) {
   EXPECT_EQ(renderer_->render(camera, 160, 120).rgba, first.rgba);
 }
 
+// A second context, made and destroyed while the first lives, draws the
+// same pixels and leaves the first one working.
+TEST_F(Render, ContextsAreIndependent) {
+  Scene scene;
+  scene.meshes.push_back(torus(0.6, 0.25, 48, 24));
+  const Camera camera = looking_down_minus_z(4.0);
+  const RenderImage first = render(scene, camera, 48, 48);
+  {
+    OffscreenRenderer other(renderer_->samples());
+    other.set_scene(scene);
+    EXPECT_EQ(other.render(camera, 48, 48).rgba, first.rgba);
+  }
+  EXPECT_EQ(renderer_->render(camera, 48, 48).rgba, first.rgba);
+  const RenderImage single = render_offscreen(scene, camera, 48, 32);
+  ASSERT_EQ(single.rgba.size(), 4u * 48 * 32);
+  // The ring seen edge-on: a band ±0.25 m / (4 m · tan 15°) = ±0.23 of the half-height.
+  EXPECT_NE(pixel(single, 24, 16), background_pixel(scene));
+  EXPECT_EQ(pixel(single, 24, 2), background_pixel(scene));
+}
+
 TEST_F(Render, RefusesZeroAndHugeSizes) {
   const Camera camera = looking_down_minus_z(3.0);
   renderer_->set_scene(Scene{});

@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
-#include <map>
-#include <mutex>
 #include <sstream>
 #include <vector>
 
@@ -35,48 +33,42 @@ bool has_extension(const char* extensions, const char* name) {
   return false;
 }
 
-// EGL displays are per process, and eglTerminate ends one for every user:
-// count the contexts on each and terminate it with the last.
-std::mutex display_mutex;
-std::map<EGLDisplay, int> display_users;
-
-// A display on `platform` that initializes, or EGL_NO_DISPLAY (with why in
-// `failures`).
+// A display that initializes, or EGL_NO_DISPLAY with why added to `failures`.
+//
+// Displays are never terminated: EGL keeps one per platform for the whole
+// process, eglTerminate would end it for every other context on it, and
+// Mesa's driver, unloaded then, leaves its caches (allocated once per
+// process) unreferenced, which LeakSanitizer reports without a symbol to
+// suppress. Contexts are destroyed; the display lives until the process exits.
 EGLDisplay initialize(EGLDisplay display, const char* what, std::string& failures) {
   if (display == EGL_NO_DISPLAY) {
     failures += std::string(failures.empty() ? "" : "; ") + what + ": no display";
     return EGL_NO_DISPLAY;
   }
-  std::lock_guard lock(display_mutex);
   EGLint major = 0;
   EGLint minor = 0;
   if (eglInitialize(display, &major, &minor) != EGL_TRUE) {
     failures += std::string(failures.empty() ? "" : "; ") + what + ": " + egl_error();
     return EGL_NO_DISPLAY;
   }
-  ++display_users[display];
   return display;
-}
-
-void release(EGLDisplay display) {
-  std::lock_guard lock(display_mutex);
-  if (--display_users[display] == 0) {
-    display_users.erase(display);
-    eglTerminate(display);
-  }
 }
 
 EGLDisplay open_display(std::string& failures) {
   const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   const auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  if (get_platform_display != nullptr &&
-      has_extension(client_extensions, "EGL_EXT_platform_base")) {
+  if (get_platform_display == nullptr ||
+      !has_extension(client_extensions, "EGL_EXT_platform_base")) {
+    failures = "no EGL platforms, is libegl-mesa0 installed?";
+  } else {
     if (has_extension(client_extensions, "EGL_MESA_platform_surfaceless")) {
       const EGLDisplay display = initialize(
           get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
           "surfaceless platform", failures);
       if (display != EGL_NO_DISPLAY) return display;
+    } else {
+      failures = "surfaceless platform: not offered";
     }
     const auto query_devices =
         reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
@@ -88,7 +80,7 @@ EGLDisplay open_display(std::string& failures) {
             get_platform_display(EGL_PLATFORM_DEVICE_EXT, device, nullptr), "EGL device", failures);
         if (display != EGL_NO_DISPLAY) return display;
       } else {
-        failures += std::string(failures.empty() ? "" : "; ") + "EGL device: none";
+        failures += "; EGL device: none";
       }
     }
   }
@@ -111,7 +103,6 @@ OffscreenContext::OffscreenContext() : egl_(std::make_unique<Egl>()) {
   }
   const auto fail = [&](const std::string& why) {
     if (egl_->context != EGL_NO_CONTEXT) eglDestroyContext(egl_->display, egl_->context);
-    release(egl_->display);
     return OutputError("no OpenGL: " + why);
   };
   const char* extensions = eglQueryString(egl_->display, EGL_EXTENSIONS);
@@ -160,12 +151,11 @@ OffscreenContext::OffscreenContext() : egl_(std::make_unique<Egl>()) {
 OffscreenContext::~OffscreenContext() {
   eglMakeCurrent(egl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(egl_->display, egl_->context);
-  release(egl_->display);
-  // Frees the thread's EGL state (its current API, last error).
-  eglReleaseThread();
 }
 
 void OffscreenContext::make_current() {
+  // The bound API is per thread, and eglGetCurrentContext answers for it.
+  eglBindAPI(EGL_OPENGL_API);
   if (eglGetCurrentContext() == egl_->context) return;
   if (eglMakeCurrent(egl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_->context) != EGL_TRUE) {
     throw OutputError("OpenGL: EGL could not make the offscreen context current (" + egl_error() +

@@ -19,8 +19,10 @@ inline constexpr int max_render_size = 8192;
 /// An OpenGL 3.3 core context without a surface, current on the thread that
 /// made it. The display is tried on EGL's surfaceless platform
 /// (EGL_MESA_platform_surfaceless), then on the first EGL device
-/// (EGL_EXT_platform_device), then EGL's default display. Use it from one
-/// thread at a time. Not copyable.
+/// (EGL_EXT_platform_device), then EGL's default display. The display stays
+/// initialized until the process exits (EGL shares it among all contexts of
+/// the process); the context goes with the object. Use it from one thread at
+/// a time. Not copyable.
 class OffscreenContext {
  public:
   /// Throws OutputError starting "no OpenGL: " and saying what failed when

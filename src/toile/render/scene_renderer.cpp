@@ -284,11 +284,17 @@ SceneRenderer::SceneRenderer() : gpu_(std::make_unique<Gpu>()) {
   for (GLint i = 0; i < extensions; ++i) {
     const auto* name =
         reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
-    if (name != nullptr && std::string(name) == "GL_EXT_texture_filter_anisotropic") {
+    if (name != nullptr && (std::string(name) == "GL_EXT_texture_filter_anisotropic" ||
+                            std::string(name) == "GL_ARB_texture_filter_anisotropic")) {
       glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &gpu_->max_anisotropy);
     }
   }
-  check_gl("compiling the renderer's shaders");
+  try {
+    check_gl("compiling the renderer's shaders");
+  } catch (...) {
+    glDeleteProgram(gpu_->program);
+    throw;
+  }
 }
 
 SceneRenderer::~SceneRenderer() {
