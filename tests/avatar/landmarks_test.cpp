@@ -1,0 +1,171 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "avatar/body_checks.hpp"
+#include "toile/avatar/avatar.hpp"
+#include "toile/avatar/landmarks.hpp"
+#include "toile/error.hpp"
+
+namespace toile {
+namespace {
+
+const std::string kBodies = std::string(TOILE_SHARED_DATA) + "/bodies/";
+
+// The `key: value` lines of GarmentCode's body yaml (cm).
+std::map<std::string, double> read_yaml_numbers(const std::string& path) {
+  std::map<std::string, double> numbers;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto colon = line.find(':');
+    if (colon == std::string::npos || colon + 1 >= line.size()) continue;
+    const std::string key =
+        line.substr(line.find_first_not_of(' '), colon - line.find_first_not_of(' '));
+    try {
+      numbers[key] = std::stod(line.substr(colon + 1));
+    } catch (const std::exception&) {
+    }
+  }
+  return numbers;
+}
+
+TEST(FindLandmarks, GarmentCodeMeanFemaleMatchesItsMeasurements) {
+  const std::string obj = kBodies + "garmentcode_mean_female.obj";
+  if (!std::filesystem::exists(obj)) GTEST_SKIP() << obj << " is absent";
+  const TriangleMesh body = testing::read_obj(obj, 1.0);
+  const Landmarks l = find_landmarks(body);
+  testing::expect_anatomical_order(l);
+  // GarmentCode measures the same mesh with tape-like (convex) horizontal
+  // paths; the levels are chosen a little differently (its hip line is a
+  // fixed distance below the waist, ours the seat's fullest level), so 2%.
+  const auto yaml = read_yaml_numbers(kBodies + "garmentcode_mean_female.yaml");
+  EXPECT_NEAR(l.girths_cm.at("bust"), yaml.at("bust"), 0.02 * yaml.at("bust"));
+  EXPECT_NEAR(l.girths_cm.at("waist"), yaml.at("waist"), 0.02 * yaml.at("waist"));
+  EXPECT_NEAR(l.girths_cm.at("hips"), yaml.at("hips"), 0.02 * yaml.at("hips"));
+  // Its hip line lies hips_line below the waist line.
+  EXPECT_NEAR(l.at("waist").y() - l.at("hips").y(), yaml.at("hips_line") / 100, 0.03);
+  // Shoulders: its shoulder_w is the straight shoulder-point distance.
+  EXPECT_NEAR(l.at("shoulder_left").x() - l.at("shoulder_right").x(), yaml.at("shoulder_w") / 100,
+              0.03);
+}
+
+TEST(FindLandmarks, MakeHumanInDecimetresWithTheOriginAtTheHips) {
+  const std::string obj = kBodies + "makehuman_body.obj";
+  if (!std::filesystem::exists(obj)) GTEST_SKIP() << obj << " is absent";
+  const TriangleMesh body = testing::read_obj(obj, 0.1);
+  const Landmarks l = find_landmarks(body);
+  testing::expect_anatomical_order(l);
+  // No measurement file: plausible adult girths (cm), bust and hips over waist.
+  EXPECT_GT(l.girths_cm.at("bust"), 70);
+  EXPECT_LT(l.girths_cm.at("bust"), 110);
+  EXPECT_GT(l.girths_cm.at("hips"), 85);
+  EXPECT_LT(l.girths_cm.at("hips"), 115);
+  EXPECT_LT(l.girths_cm.at("waist"), l.girths_cm.at("bust"));
+  EXPECT_LT(l.girths_cm.at("waist"), l.girths_cm.at("hips"));
+  EXPECT_GT(l.girths_cm.at("neck"), 25);
+  EXPECT_LT(l.girths_cm.at("neck"), 45);
+}
+
+TEST(FindLandmarks, AnyOriginGivesTheSamePointsMoved) {
+  const TriangleMesh body = make_avatar(avatar_size(kDefaultAvatarSize).measurements);
+  TriangleMesh moved = body;
+  const Eigen::Vector3d offset(0.3, -0.8, 0.5);
+  for (auto& p : moved.positions) p += offset;
+  const Landmarks a = find_landmarks(body), b = find_landmarks(moved);
+  for (const auto& [name, p] : a.points)
+    EXPECT_NEAR((b.at(name) - p - offset).norm(), 0.0, 1e-6) << name;
+  for (const auto& [name, g] : a.girths_cm) EXPECT_NEAR(b.girths_cm.at(name), g, 1e-6) << name;
+}
+
+TEST(FindLandmarks, ABallIsNoBody) {
+  TriangleMesh cube;
+  cube.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                    {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  cube.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                    {2, 3, 7}, {2, 7, 6}, {1, 2, 6}, {1, 6, 5}, {0, 4, 7}, {0, 7, 3}};
+  EXPECT_THROW(find_landmarks(cube), InputError);
+  EXPECT_THROW(find_landmarks(TriangleMesh{}), InputError);
+}
+
+TEST(Landmarks, AtNamesTheMissingAndTheKnown) {
+  Landmarks l;
+  l.points["waist"] = Eigen::Vector3d(0, 1, 0);
+  EXPECT_EQ(l.at("waist").y(), 1.0);
+  try {
+    l.at("elbow_left");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("elbow_left"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("waist"), std::string::npos);
+  }
+}
+
+class OverrideFile : public ::testing::Test {
+ protected:
+  std::filesystem::path write(const std::string& name, const std::string& text) {
+    const auto path = std::filesystem::path(::testing::TempDir()) / name;
+    std::ofstream(path) << text;
+    return path;
+  }
+};
+
+TEST_F(OverrideFile, ReplacesAndAddsPoints) {
+  Landmarks l;
+  l.points["waist"] = Eigen::Vector3d(0, 1, 0);
+  l.points["neck"] = Eigen::Vector3d(0, 1.5, 0);
+  const auto path = write(
+      "overrides.json", R"({"landmarks": {"waist": [0.01, 1.02, -0.03], "navel": [0, 1.0, 0.1]}})");
+  apply_landmark_overrides(l, path);
+  EXPECT_EQ(l.at("waist"), Eigen::Vector3d(0.01, 1.02, -0.03));
+  EXPECT_EQ(l.at("navel"), Eigen::Vector3d(0, 1.0, 0.1));
+  EXPECT_EQ(l.at("neck"), Eigen::Vector3d(0, 1.5, 0));  // untouched
+}
+
+TEST_F(OverrideFile, RoundTripsFoundLandmarks) {
+  const Landmarks found = find_landmarks(make_avatar(avatar_size("women-40").measurements));
+  std::string json = R"({"landmarks": {)";
+  char buffer[200];
+  bool first = true;
+  for (const auto& [name, p] : found.points) {
+    std::snprintf(buffer, sizeof buffer, "%s\"%s\": [%.17g, %.17g, %.17g]", first ? "" : ", ",
+                  name.c_str(), p.x(), p.y(), p.z());
+    json += buffer;
+    first = false;
+  }
+  json += "}}";
+  Landmarks read;
+  apply_landmark_overrides(read, write("all.json", json));
+  ASSERT_EQ(read.points.size(), found.points.size());
+  for (const auto& [name, p] : found.points) EXPECT_EQ(read.at(name), p) << name;
+}
+
+TEST_F(OverrideFile, BadContentNamesTheFileAndTheKey) {
+  Landmarks l;
+  l.points["waist"] = Eigen::Vector3d(0, 1, 0);
+  const auto bad_json = write("bad.json", R"({"landmarks": {"waist": [0, 1, )");
+  try {
+    apply_landmark_overrides(l, bad_json);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad_json.string()), std::string::npos) << e.what();
+  }
+  const auto bad_entry =
+      write("entry.json", R"({"landmarks": {"waist": [0, 1, 0], "knee_left": [0, "high", 0]}})");
+  try {
+    apply_landmark_overrides(l, bad_entry);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad_entry.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("knee_left"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(l.at("waist"), Eigen::Vector3d(0, 1, 0));  // unchanged after a failed read
+  EXPECT_THROW(apply_landmark_overrides(l, write("shape.json", R"({"points": {}})")), InputError);
+  EXPECT_THROW(apply_landmark_overrides(l, "/nonexistent/landmarks.json"), InputError);
+}
+
+}  // namespace
+}  // namespace toile
