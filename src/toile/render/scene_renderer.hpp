@@ -40,7 +40,9 @@ struct SceneMesh {
   std::vector<float> normals;          ///< unit normal x y z per vertex
   std::vector<std::uint32_t> indices;  ///< three per triangle, counter-clockwise seen from outside
   std::vector<float> uvs;              ///< empty, or u v per vertex (the texture repeats)
-  RenderImage texture;                 ///< empty, or sRGB-encoded RGBA8 multiplying base_color
+  /// Empty, or sRGB-encoded RGBA8 multiplying base_color (alpha ignored); its
+  /// row 0 lies at v = 0 (glTF's convention: flip v for OBJ's).
+  RenderImage texture;
   Eigen::Vector3f base_color = Eigen::Vector3f(0.6f, 0.6f, 0.6f);  ///< linear RGB albedo, 0..1
   float shininess = 24.0f;  ///< Blinn-Phong exponent: ~8 for matte cloth, 64+ for skin
   float specular = 0.12f;   ///< highlight strength, 0..1
@@ -89,6 +91,8 @@ class SceneRenderer {
   /// background and draws the scene from `camera` into it, with depth test.
   /// The framebuffer needs a depth buffer; it may be multisampled. Throws
   /// InputError for a non-positive size, OutputError when GL reports an error.
+  /// Leaves depth test on, blending off, culling as the last mesh wanted, and
+  /// no program, vertex array or texture bound; sizes are in device pixels.
   void draw(const Camera& camera, int width, int height);
 
  private:
