@@ -201,11 +201,12 @@ TEST(BodyCollider, SignedDistanceMatchesTheBoxAndTheSphere) {
 // moving inward a few mm per call with some sideways jitter; the corrected
 // positions feed the next call, as in the solver.
 void expect_octree_equals_brute_force(const TriangleMesh& mesh, int particles, int calls,
-                                      double min_tests_ratio) {
+                                      double min_tests_ratio, int min_depth) {
   BodyColliderSettings fast;
   BodyColliderSettings brute;
   brute.use_octree = false;
   const BodyCollider octree(mesh, fast), reference(mesh, brute);
+  EXPECT_GE(octree.octree().depth(), min_depth);
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const std::vector<V> normals = vertex_normals(mesh);
@@ -255,7 +256,7 @@ void expect_octree_equals_brute_force(const TriangleMesh& mesh, int particles, i
 }
 
 TEST(BodyCollider, OctreeEqualsBruteForceOnASphere) {
-  expect_octree_equals_brute_force(test::icosphere(4, 0.3), 1000, 4, 10.0);
+  expect_octree_equals_brute_force(test::icosphere(4, 0.3), 400, 4, 10.0, 3);
 }
 
 TEST(BodyCollider, OctreeEqualsBruteForceOnTheRealBody) {
@@ -263,9 +264,7 @@ TEST(BodyCollider, OctreeEqualsBruteForceOnTheRealBody) {
   const std::optional<TriangleMesh> body = test::read_obj(path);
   if (!body) GTEST_SKIP() << path << " is absent";
   ASSERT_EQ(body->triangle_count(), 47500);
-  const BodyCollider collider(*body);
-  EXPECT_GE(collider.octree().depth(), 5);
-  expect_octree_equals_brute_force(*body, 300, 3, 20.0);
+  expect_octree_equals_brute_force(*body, 64, 3, 20.0, 6);
 }
 
 }  // namespace

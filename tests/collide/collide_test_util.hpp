@@ -4,12 +4,13 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "toile/mesh/triangle_mesh.hpp"
 
@@ -80,17 +81,23 @@ inline std::optional<TriangleMesh> read_obj(const std::string& path) {
   TriangleMesh mesh;
   std::string line;
   while (std::getline(in, line)) {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if (tag == "v") {
+    const char* c = line.c_str();
+    char* end = nullptr;
+    if (line.rfind("v ", 0) == 0) {
       Eigen::Vector3d p;
-      s >> p.x() >> p.y() >> p.z();
+      c += 2;
+      for (int k = 0; k < 3; ++k, c = end) p[k] = std::strtod(c, &end);
       mesh.positions.push_back(p);
-    } else if (tag == "f") {
+    } else if (line.rfind("f ", 0) == 0) {
       std::vector<int> corners;
-      std::string corner;
-      while (s >> corner) corners.push_back(std::stoi(corner.substr(0, corner.find('/'))) - 1);
+      c += 2;
+      for (;;) {
+        const long index = std::strtol(c, &end, 10);
+        if (end == c) break;
+        corners.push_back(static_cast<int>(index) - 1);
+        c = end;
+        while (*c != '\0' && *c != ' ' && *c != '\t') ++c;  // skip /vt/vn
+      }
       for (std::size_t k = 2; k < corners.size(); ++k) {
         mesh.triangles.push_back({corners[0], corners[k - 1], corners[k]});
       }

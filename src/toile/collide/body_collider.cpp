@@ -46,11 +46,60 @@ Eigen::AlignedBox3d around(const Eigen::Vector3d& p, double radius) {
 // Per-chunk counts, added to the atomics once per chunk.
 struct BodyCollider::Tally {
   std::int64_t queries = 0, hits = 0, tests = 0, contacts = 0;
+  std::vector<int> scratch;  ///< the inside search's candidates, reused along the chunk
 };
 
-BodyCollider::BodyCollider(const TriangleMesh& body, const BodyColliderSettings& settings)
-    : body_(&body), settings_(settings), octree_(body) {
+TriangleMesh BodyCollider::morton_ordered(const TriangleMesh& body) {
   validate_mesh(body, "body collider mesh");
+  TriangleMesh sorted;
+  sorted.positions = body.positions;
+  if (body.triangles.empty()) return sorted;
+  const Eigen::AlignedBox3d bounds = mesh_bounds(body);
+  const double scale = 1.0 / std::max(bounds.sizes().maxCoeff(), 1e-12);
+  // 21 bits per axis, interleaved (Morton 1966; the bit tricks of Baert's "libmorton").
+  const auto spread = [](std::uint64_t v) {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  std::vector<std::pair<std::uint64_t, int>> keys;
+  keys.reserve(body.triangles.size());
+  for (std::size_t t = 0; t < body.triangles.size(); ++t) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int k : body.triangles[t]) centroid += body.positions[static_cast<std::size_t>(k)];
+    const Eigen::Vector3d unit =
+        ((centroid / 3.0 - bounds.min()) * scale).cwiseMax(0.0).cwiseMin(1.0);
+    std::uint64_t code = 0;
+    for (int k = 0; k < 3; ++k) {
+      code |= spread(static_cast<std::uint64_t>(unit[k] * 2097151.0)) << k;
+    }
+    keys.emplace_back(code, static_cast<int>(t));
+  }
+  std::sort(keys.begin(), keys.end());
+  sorted.triangles.reserve(keys.size());
+  for (const auto& key : keys) {
+    sorted.triangles.push_back(body.triangles[static_cast<std::size_t>(key.second)]);
+  }
+  return sorted;
+}
+
+BodyCollider::FloatBox BodyCollider::outward(const Eigen::AlignedBox3d& box) {
+  constexpr float kInfinity = std::numeric_limits<float>::infinity();
+  FloatBox f;
+  for (int k = 0; k < 3; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    f.lo[i] = std::nextafter(static_cast<float>(box.min()[k]), -kInfinity);
+    f.hi[i] = std::nextafter(static_cast<float>(box.max()[k]), kInfinity);
+  }
+  return f;
+}
+
+BodyCollider::BodyCollider(const TriangleMesh& body, const BodyColliderSettings& settings)
+    : settings_(settings), body_(morton_ordered(body)), octree_(body_) {
   const auto require = [](bool ok, const std::string& what) {
     if (!ok) throw InputError("body collider settings: " + what);
   };
@@ -59,19 +108,23 @@ BodyCollider::BodyCollider(const TriangleMesh& body, const BodyColliderSettings&
   require(settings.cache_margin >= 0.0, "cache_margin must be ≥ 0 m");
   require(settings.inside_search > 0.0, "inside_search must be > 0 m");
 
-  vertex_normals_ = vertex_normals(body);
-  const std::size_t n = body.triangles.size();
+  vertex_normals_ = vertex_normals(body_);
+  const std::size_t n = body_.triangles.size();
   triangles_.resize(n);
+  boxes_.resize(n);
+  edge_normals_.resize(n);
   for (std::size_t t = 0; t < n; ++t) {
     Triangle& tri = triangles_[t];
-    for (int k = 0; k < 3; ++k)
-      tri.vertex[static_cast<std::size_t>(k)] = body.triangles[t][static_cast<std::size_t>(k)];
-    tri.a = body.positions[static_cast<std::size_t>(tri.vertex[0])];
-    tri.b = body.positions[static_cast<std::size_t>(tri.vertex[1])];
-    tri.c = body.positions[static_cast<std::size_t>(tri.vertex[2])];
+    const auto& v = body_.triangles[t];
+    tri.a = body_.positions[static_cast<std::size_t>(v[0])];
+    tri.b = body_.positions[static_cast<std::size_t>(v[1])];
+    tri.c = body_.positions[static_cast<std::size_t>(v[2])];
     const Eigen::Vector3d cross = (tri.b - tri.a).cross(tri.c - tri.a);
     const double area2 = cross.norm();
     tri.normal = area2 > 0.0 ? Eigen::Vector3d(cross / area2) : Eigen::Vector3d::Zero();
+    boxes_[t] = outward(grown(Eigen::AlignedBox3d(tri.a.cwiseMin(tri.b).cwiseMin(tri.c),
+                                                  tri.a.cwiseMax(tri.b).cwiseMax(tri.c)),
+                              kBoxSlack));
   }
   // Edge pseudonormals: the sum of the two faces' normals (each face's angle
   // at an edge is π; Bærentzen & Aanæs 2005). Edges found by sorting keys.
@@ -79,8 +132,8 @@ BodyCollider::BodyCollider(const TriangleMesh& body, const BodyColliderSettings&
   edges.reserve(3 * n);
   for (std::size_t t = 0; t < n; ++t) {
     for (int k = 0; k < 3; ++k) {
-      const std::int64_t u = triangles_[t].vertex[static_cast<std::size_t>(k)];
-      const std::int64_t v = triangles_[t].vertex[static_cast<std::size_t>((k + 1) % 3)];
+      const std::int64_t u = body_.triangles[t][static_cast<std::size_t>(k)];
+      const std::int64_t v = body_.triangles[t][static_cast<std::size_t>((k + 1) % 3)];
       edges.emplace_back(std::min(u, v) * (std::int64_t{1} << 32) + std::max(u, v),
                          static_cast<int>(3 * t) + k);
     }
@@ -93,58 +146,53 @@ BodyCollider::BodyCollider(const TriangleMesh& body, const BodyColliderSettings&
       sum += triangles_[static_cast<std::size_t>(edges[j].second / 3)].normal;
     }
     for (std::size_t k = i; k < j; ++k) {
-      triangles_[static_cast<std::size_t>(edges[k].second / 3)]
-          .edge_normal[static_cast<std::size_t>(edges[k].second % 3)] = sum;
+      edge_normals_[static_cast<std::size_t>(edges[k].second / 3)]
+                   [static_cast<std::size_t>(edges[k].second % 3)] = sum;
     }
     i = j;
   }
-  for (std::vector<double>* v : {&lo_x_, &lo_y_, &lo_z_, &hi_x_, &hi_y_, &hi_z_}) v->resize(n);
-  for (std::size_t t = 0; t < n; ++t) {
-    const Triangle& tri = triangles_[t];
-    const Eigen::Vector3d lo = tri.a.cwiseMin(tri.b).cwiseMin(tri.c).array() - kBoxSlack;
-    const Eigen::Vector3d hi = tri.a.cwiseMax(tri.b).cwiseMax(tri.c).array() + kBoxSlack;
-    lo_x_[t] = lo.x(), lo_y_[t] = lo.y(), lo_z_[t] = lo.z();
-    hi_x_[t] = hi.x(), hi_y_[t] = hi.y(), hi_z_[t] = hi.z();
-  }
-}
-
-bool BodyCollider::box_overlaps(int triangle, const Eigen::AlignedBox3d& box) const {
-  const auto t = static_cast<std::size_t>(triangle);
-  return lo_x_[t] <= box.max().x() && hi_x_[t] >= box.min().x() && lo_y_[t] <= box.max().y() &&
-         hi_y_[t] >= box.min().y() && lo_z_[t] <= box.max().z() && hi_z_[t] >= box.min().z();
 }
 
 // The octree's candidates for the cached box, or every triangle (brute force),
 // in increasing index order either way, so that ties resolve alike.
 template <class Visit>
-void BodyCollider::for_each_candidate(const ParticleCache& cache, Visit&& visit) const {
+void BodyCollider::for_each_candidate(const ParticleCache& cache, Visit&& visit,
+                                      std::int64_t& tests) const {
   if (settings_.use_octree) {
-    for (int t : cache.candidates) visit(t);
+    for (std::size_t i = 0; i < cache.candidates.size(); ++i) {
+      visit(cache.candidates[i], cache.boxes[i]);
+    }
+    tests += static_cast<std::int64_t>(cache.candidates.size());
   } else {
     const int n = static_cast<int>(triangles_.size());
-    for (int t = 0; t < n; ++t) visit(t);
+    for (int t = 0; t < n; ++t) visit(t, boxes_[static_cast<std::size_t>(t)]);
+    tests += n;
   }
 }
 
 Eigen::Vector3d BodyCollider::pseudonormal(int triangle, TriangleFeature feature) const {
-  const Triangle& tri = triangles_[static_cast<std::size_t>(triangle)];
+  const auto t = static_cast<std::size_t>(triangle);
+  const auto vertex = [&](int k) {
+    return vertex_normals_[static_cast<std::size_t>(
+        body_.triangles[t][static_cast<std::size_t>(k)])];
+  };
   switch (feature) {
     case TriangleFeature::kFace:
-      return tri.normal;
+      return triangles_[t].normal;
     case TriangleFeature::kEdgeAB:
-      return tri.edge_normal[0];
+      return edge_normals_[t][0];
     case TriangleFeature::kEdgeBC:
-      return tri.edge_normal[1];
+      return edge_normals_[t][1];
     case TriangleFeature::kEdgeCA:
-      return tri.edge_normal[2];
+      return edge_normals_[t][2];
     case TriangleFeature::kVertexA:
-      return vertex_normals_[static_cast<std::size_t>(tri.vertex[0])];
+      return vertex(0);
     case TriangleFeature::kVertexB:
-      return vertex_normals_[static_cast<std::size_t>(tri.vertex[1])];
+      return vertex(1);
     case TriangleFeature::kVertexC:
-      return vertex_normals_[static_cast<std::size_t>(tri.vertex[2])];
+      return vertex(2);
   }
-  return tri.normal;
+  return triangles_[t].normal;
 }
 
 void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3d& p, double offset,
@@ -155,9 +203,6 @@ void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3
   const bool side_known = cache.left_at == start;
   const Eigen::AlignedBox3d swept =
       grown(Eigen::AlignedBox3d(start.cwiseMin(p), start.cwiseMax(p)), offset + 10.0 * kBoxSlack);
-  const Eigen::AlignedBox3d inside_box = around(p, settings_.inside_search);
-  Eigen::AlignedBox3d needed = swept;
-  if (!side_known) needed.extend(inside_box);
   // Makes the cached candidates cover `box`: every triangle that may reach it.
   const auto cover = [&](const Eigen::AlignedBox3d& box) {
     if (!settings_.use_octree) return;
@@ -166,10 +211,14 @@ void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3
     cache.candidates.clear();
     octree_.query(cache.box, cache.candidates);
     tally.tests += static_cast<std::int64_t>(cache.candidates.size());
-    std::erase_if(cache.candidates, [&](int t) { return !box_overlaps(t, cache.box); });
+    const FloatBox cached = outward(cache.box);
+    std::erase_if(cache.candidates,
+                  [&](int t) { return !overlap(boxes_[static_cast<std::size_t>(t)], cached); });
+    cache.boxes.clear();
+    for (int t : cache.candidates) cache.boxes.push_back(boxes_[static_cast<std::size_t>(t)]);
   };
-  if (settings_.use_octree && !cache.box.isEmpty() && cache.box.contains(needed)) ++tally.hits;
-  cover(needed);
+  if (settings_.use_octree && !cache.box.isEmpty() && cache.box.contains(swept)) ++tally.hits;
+  cover(swept);
 
   // Moves p to `target` on the surface with outward normal n, the depth
   // being how far along n it moved; friction follows once, at the end.
@@ -186,72 +235,117 @@ void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3
     const Eigen::Vector3d n =
         distance > kTinyDistance
             ? Eigen::Vector3d((outside ? p - near.point : near.point - p) / distance)
-            : near.pseudonormal.normalized();
+            : pseudonormal(near.triangle, near.feature).normalized();
     respond(near.point + offset * n, n, outside ? offset - distance : offset + distance);
   };
-  // The nearest surface point to p within `radius`, lowest triangle index on ties.
-  const auto nearest_within = [&](double radius) {
-    cover(around(p, radius + 10.0 * kBoxSlack));
+  // Keeps in `best` the nearer of it and triangle t's closest point to p
+  // (lowest triangle index on ties, as candidates come in increasing order).
+  const auto consider = [&](int t, Nearest& best) {
+    const Triangle& tri = triangles_[static_cast<std::size_t>(t)];
+    const double height = (p - tri.a).dot(tri.normal);  // a lower bound on the distance
+    if (height * height > best.distance2) return;
+    const ClosestPoint c = closest_point_and_feature(p, tri.a, tri.b, tri.c);
+    const double d2 = (p - c.point).squaredNorm();
+    if (d2 < best.distance2 || (best.triangle < 0 && d2 <= best.distance2)) {
+      best = {t, c.point, d2, c.feature};
+    }
+  };
+  const auto start_search = [](double radius) {
     Nearest best;
     best.distance2 = radius * radius;
-    const Eigen::AlignedBox3d box = around(p, radius + kBoxSlack);
-    for_each_candidate(cache, [&](int t) {
-      ++tally.tests;
-      if (!box_overlaps(t, box)) return;
-      const Triangle& tri = triangles_[static_cast<std::size_t>(t)];
-      const ClosestPoint c = closest_point_and_feature(p, tri.a, tri.b, tri.c);
-      const double d2 = (p - c.point).squaredNorm();
-      if (d2 < best.distance2 || (best.triangle < 0 && d2 <= best.distance2)) {
-        best = {t, c.point, d2, pseudonormal(t, c.feature)};
-      }
-    });
     return best;
+  };
+  // The nearest surface point to p within `radius`.
+  const auto nearest_within = [&](double radius) {
+    const Eigen::AlignedBox3d box = around(p, radius + 10.0 * kBoxSlack);
+    cover(box);
+    const FloatBox test = outward(box);
+    Nearest best = start_search(radius);
+    for_each_candidate(
+        cache,
+        [&](int t, const FloatBox& bounds) {
+          if (overlap(bounds, test)) consider(t, best);
+        },
+        tally.tests);
+    return best;
+  };
+  // Nearer than the offset (less a hair, so that a particle just put at the
+  // offset is not moved again by rounding).
+  const auto too_near = [&](const Nearest& near) {
+    return near.triangle >= 0 && near.distance2 < offset * offset * kProximityFraction2;
+  };
+  const auto proximity_response = [&](const Nearest& near) {
+    push_out(near, (p - near.point).dot(pseudonormal(near.triangle, near.feature)) >= 0.0);
   };
 
   bool moved = false;
   if (!side_known) {
-    const Nearest near = nearest_within(settings_.inside_search);
-    if (near.triangle >= 0 && (p - near.point).dot(near.pseudonormal) < 0.0) {
+    // The inside search, rare after the first call, looks wider than the
+    // cache covers: its own query, not cached.
+    const double radius = settings_.inside_search;
+    const Eigen::AlignedBox3d box = around(p, radius + 10.0 * kBoxSlack);
+    const FloatBox test = outward(box);
+    Nearest near = start_search(radius);
+    const auto visit = [&](int t) {
+      ++tally.tests;
+      if (overlap(boxes_[static_cast<std::size_t>(t)], test)) consider(t, near);
+    };
+    if (settings_.use_octree) {
+      tally.scratch.clear();
+      octree_.query(box, tally.scratch);
+      for (int t : tally.scratch) visit(t);
+    } else {
+      for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) visit(t);
+    }
+    if (near.triangle >= 0 &&
+        (p - near.point).dot(pseudonormal(near.triangle, near.feature)) < 0.0) {
       push_out(near, false);
       moved = true;
     }
   }
   if (!moved) {
-    // Provot's test: the earliest crossing, from outside, of a triangle's
-    // plane at a point inside it.
+    // One pass over the candidates: Provot's test, the earliest crossing
+    // from outside of a triangle's plane at a point inside it; and the
+    // nearest surface point to p within the offset, in case there is none.
     const Eigen::Vector3d motion = p - start;
+    const FloatBox swept_test = outward(swept);
+    const FloatBox near_test = outward(around(p, offset + 10.0 * kBoxSlack));  // ⊆ swept
+    Nearest near = start_search(offset);
     double first_time = std::numeric_limits<double>::infinity();
     int first = -1;
-    for_each_candidate(cache, [&](int t) {
-      ++tally.tests;
-      if (!box_overlaps(t, swept)) return;
-      const Triangle& tri = triangles_[static_cast<std::size_t>(t)];
-      if ((start - tri.a).dot(tri.normal) < 0.0) return;  // starts behind the plane
-      const std::optional<double> time = plane_crossing_time(start, motion, tri.a, tri.normal);
-      if (!time || *time >= first_time) return;
-      if (inside_triangle(start + *time * motion, tri.a, tri.b, tri.c)) {
-        first_time = *time;
-        first = t;
-      }
-    });
+    for_each_candidate(
+        cache,
+        [&](int t, const FloatBox& bounds) {
+          if (!overlap(bounds, swept_test)) return;
+          if (offset > 0.0 && overlap(bounds, near_test)) consider(t, near);
+          const Triangle& tri = triangles_[static_cast<std::size_t>(t)];
+          if ((start - tri.a).dot(tri.normal) < 0.0) return;  // starts behind the plane
+          if ((p - tri.a).dot(tri.normal) > 0.0) return;      // ends in front of it
+          const std::optional<double> time = plane_crossing_time(start, motion, tri.a, tri.normal);
+          if (!time || *time >= first_time) return;
+          if (inside_triangle(start + *time * motion, tri.a, tri.b, tri.c)) {
+            first_time = *time;
+            first = t;
+          }
+        },
+        tally.tests);
     if (first >= 0) {
       const Triangle& tri = triangles_[static_cast<std::size_t>(first)];
       const double height = (p - tri.a).dot(tri.normal);  // ≤ 0: at or behind the plane
       respond(p + (offset - height) * tri.normal, tri.normal, offset - height);
       moved = true;
+    } else if (too_near(near)) {
+      proximity_response(near);
+      moved = true;
     }
   }
-  // Proximity: nearer than the offset to the surface, on either side.
   const auto proximity = [&] {
     if (!(offset > 0.0)) return false;
     const Nearest near = nearest_within(offset);
-    if (near.triangle < 0 || !(near.distance2 < offset * offset * kProximityFraction2)) {
-      return false;
-    }
-    push_out(near, (p - near.point).dot(near.pseudonormal) >= 0.0);
+    if (!too_near(near)) return false;
+    proximity_response(near);
     return true;
   };
-  if (!moved) moved = proximity();
   if (!moved) {
     cache.left_at = p;
     return;
@@ -305,26 +399,28 @@ void BodyCollider::reset_counters() const {
 
 double BodyCollider::signed_distance(const Eigen::Vector3d& p, double max_distance) const {
   const Eigen::AlignedBox3d box = around(p, max_distance + kBoxSlack);
+  const FloatBox test = outward(box);
   std::vector<int> candidates;
   if (settings_.use_octree) octree_.query(box, candidates);
   const int n = static_cast<int>(triangles_.size());
   const std::size_t count = settings_.use_octree ? candidates.size() : static_cast<std::size_t>(n);
   double best2 = max_distance * max_distance;
   int best = -1;
-  Eigen::Vector3d point, normal;
+  Eigen::Vector3d point;
+  TriangleFeature feature = TriangleFeature::kFace;
   for (std::size_t i = 0; i < count; ++i) {
     const int t = settings_.use_octree ? candidates[i] : static_cast<int>(i);
-    if (!box_overlaps(t, box)) continue;
+    if (!overlap(boxes_[static_cast<std::size_t>(t)], test)) continue;
     const Triangle& tri = triangles_[static_cast<std::size_t>(t)];
     const ClosestPoint c = closest_point_and_feature(p, tri.a, tri.b, tri.c);
     const double d2 = (p - c.point).squaredNorm();
     if (d2 < best2 || (best < 0 && d2 <= best2)) {
-      best2 = d2, best = t, point = c.point, normal = pseudonormal(t, c.feature);
+      best2 = d2, best = t, point = c.point, feature = c.feature;
     }
   }
   if (best < 0) return max_distance;
   const double distance = std::sqrt(best2);
-  return (p - point).dot(normal) < 0.0 ? -distance : distance;
+  return (p - point).dot(pseudonormal(best, feature)) < 0.0 ? -distance : distance;
 }
 
 }  // namespace toile

@@ -44,7 +44,7 @@ struct BodyColliderSettings {
   /// (commercial tools keep ~3 mm).
   double skin_offset = 0.003;
   /// m around a particle's swept box that its cached candidate list covers.
-  double cache_margin = 0.01;
+  double cache_margin = 0.003;
   /// m around a particle whose inside/outside is not known (first call, or
   /// moved by someone else since this collider's last call) searched for the
   /// nearest surface; a particle deeper inside than this is not recovered.
@@ -62,7 +62,8 @@ struct CollisionCounters {
 class BodyCollider final : public Collider {
  public:
   /// `body`: closed, outward-wound (counter-clockwise seen from outside),
-  /// in metres; it must outlive the collider. Throws InputError for an
+  /// in metres; the collider keeps its own copy, its triangles reordered
+  /// (Morton order) for memory locality. Throws InputError for an
   /// invalid mesh or negative settings.
   BodyCollider(const TriangleMesh& body, const BodyColliderSettings& settings = {});
 
@@ -93,43 +94,58 @@ class BodyCollider final : public Collider {
   /// `max_distance` (m): +max_distance when no surface is nearer.
   double signed_distance(const Eigen::Vector3d& p, double max_distance) const;
 
+  /// The octree, over the collider's copy of the body (triangles reordered).
   const Octree& octree() const { return octree_; }
   const BodyColliderSettings& settings() const { return settings_; }
 
  private:
+  // What the tests read for every candidate, 96 bytes; the pseudonormals,
+  // needed only for the nearest one, live apart.
   struct Triangle {
     Eigen::Vector3d a, b, c;
-    Eigen::Vector3d normal;                      ///< unit (zero for a degenerate triangle)
-    std::array<Eigen::Vector3d, 3> edge_normal;  ///< pseudonormals of ab, bc, ca
-    std::array<int, 3> vertex;
+    Eigen::Vector3d normal;  ///< unit (zero for a degenerate triangle)
+  };
+  /// A bounding box in floats, rounded outward: one cache line holds 2.7.
+  struct FloatBox {
+    std::array<float, 3> lo, hi;
   };
   struct Nearest {
     int triangle = -1;
     Eigen::Vector3d point;
     double distance2 = 0.0;
-    Eigen::Vector3d pseudonormal;
+    TriangleFeature feature = TriangleFeature::kFace;  ///< where on the triangle the point lies
   };
   struct ParticleCache {
     Eigen::AlignedBox3d box;  ///< empty: nothing cached
     std::vector<int> candidates;
+    std::vector<FloatBox> boxes;  ///< the candidates' bounding boxes, copied: read in sequence
     Eigen::Vector3d left_at = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   };
   struct Tally;
 
-  bool box_overlaps(int triangle, const Eigen::AlignedBox3d& box) const;
+  static FloatBox outward(const Eigen::AlignedBox3d& box);
+  // Branch-free (& rather than &&): the outcome is hard to predict.
+  static bool overlap(const FloatBox& t, const FloatBox& box) {
+    return (t.lo[0] <= box.hi[0]) & (t.hi[0] >= box.lo[0]) & (t.lo[1] <= box.hi[1]) &
+           (t.hi[1] >= box.lo[1]) & (t.lo[2] <= box.hi[2]) & (t.hi[2] >= box.lo[2]);
+  }
+  static TriangleMesh morton_ordered(const TriangleMesh& body);
   template <class Visit>
-  void for_each_candidate(const ParticleCache& cache, Visit&& visit) const;
+  void for_each_candidate(const ParticleCache& cache, Visit&& visit, std::int64_t& tests) const;
   Eigen::Vector3d pseudonormal(int triangle, TriangleFeature feature) const;
   void resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3d& p, double offset,
                         double friction, ParticleCache& cache, Tally& tally) const;
 
-  const TriangleMesh* body_;
   BodyColliderSettings settings_;
+  // The body with its triangles in Morton order of their centroids, so that
+  // a particle's candidates lie close together in memory; the octree and
+  // every index below refer to this order.
+  TriangleMesh body_;
   Octree octree_;
   std::vector<Triangle> triangles_;
+  std::vector<FloatBox> boxes_;                               ///< each triangle's, grown by 1 µm
+  std::vector<std::array<Eigen::Vector3d, 3>> edge_normals_;  ///< pseudonormals of ab, bc, ca
   std::vector<Eigen::Vector3d> vertex_normals_;
-  // Each triangle's bounding box, grown by 1 µm, as arrays for a fast first test.
-  std::vector<double> lo_x_, lo_y_, lo_z_, hi_x_, hi_y_, hi_z_;
   mutable std::vector<ParticleCache> caches_;
   mutable std::atomic<std::int64_t> calls_{0}, queries_{0}, hits_{0}, tests_{0}, contacts_{0};
 };
