@@ -144,16 +144,19 @@ struct Limb {
   double unsquash = 1.0;    // smallest axis factor of S⁻¹, keeps the value a distance bound
   Eigen::AlignedBox3d box;  // world bounds grown by the blends
 
+  // A tube around the polyline: the distance to the nearest axis point less
+  // the radius there. (The union of the separate cones would crease where two
+  // meet with different tapers.)
   double value(const Vector3d& world) const {
     const Vector3d p = squash * (world - anchor);
-    double d = std::numeric_limits<double>::max();
+    double nearest = std::numeric_limits<double>::max(), radius = 0;
     for (size_t s = 0; s + 1 < points.size(); ++s) {
       const Vector3d ab = points[s + 1] - points[s];
       const double t = std::clamp((p - points[s]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      const double e = (p - points[s] - t * ab).norm() - (radii[s] + t * (radii[s + 1] - radii[s]));
-      d = std::min(d, e);  // consecutive cones share their joint's sphere: no seam
+      const double d = (p - points[s] - t * ab).squaredNorm();
+      if (d < nearest) nearest = d, radius = radii[s] + t * (radii[s + 1] - radii[s]);
     }
-    return d * unsquash;
+    return (std::sqrt(nearest) - radius) * unsquash;
   }
 };
 
@@ -175,6 +178,31 @@ Limb make_limb(const std::vector<Vector3d>& world_points, const std::vector<doub
     limb.box.extend(world_points[i] + Vector3d::Constant(radii[i] + margin));
   }
   return limb;
+}
+
+// Key points and radii of a limb resampled along monotone cubics of the
+// chord length: the radius and direction change smoothly through the keys,
+// so knees, calves and elbows show no ring where two cones meet.
+void resample_chain(std::vector<Vector3d>& points, std::vector<double>& radii, int samples) {
+  std::vector<double> arc = {0.0};
+  for (size_t i = 1; i < points.size(); ++i)
+    arc.push_back(arc.back() + (points[i] - points[i - 1]).norm());
+  std::array<MonotoneCubic, 3> coordinate;
+  for (int a = 0; a < 3; ++a) {
+    std::vector<double> values;
+    for (const Vector3d& p : points) values.push_back(p[a]);
+    coordinate[static_cast<size_t>(a)] = MonotoneCubic(arc, values);
+  }
+  const MonotoneCubic radius(arc, radii);
+  std::vector<Vector3d> new_points;
+  std::vector<double> new_radii;
+  for (int i = 0; i < samples; ++i) {
+    const double t = arc.back() * i / (samples - 1);
+    new_points.emplace_back(coordinate[0](t), coordinate[1](t), coordinate[2](t));
+    new_radii.push_back(radius(t));
+  }
+  points = std::move(new_points);
+  radii = std::move(new_radii);
 }
 
 // A horizontal torso section: an asymmetric superellipse |x/a|ⁿ + |Δz/b|ⁿ = 1
@@ -370,8 +398,11 @@ BodyModel::BodyModel(const BodyMeasurements& cm) {
       {y_waist, 0, 0.68, 0.70, 0.0, cm.waist / 100},
       {y_underbust, 0, 0.68, 0.66, 0.0, cm.underbust / 100},
       {y_bust, 0, female ? 0.66 : 0.66, 0.62, 0.0, cm.bust / 100},
-      {y_armpit, 0.40 * cm.shoulder_width / 100, 0.62, 0.62, -0.005, 0},
-      {y_shoulder - 0.03 * H, 0.37 * cm.shoulder_width / 100, 0.50, 0.55, -0.012, 0},
+      // Above the bust the chest narrows under the shoulders (men's shoulders
+      // reach farther beyond the chest).
+      {y_armpit, (female ? 0.40 : 0.355) * cm.shoulder_width / 100, 0.62, 0.62, -0.005, 0},
+      {y_shoulder - 0.03 * H, (female ? 0.37 : 0.33) * cm.shoulder_width / 100, 0.50, 0.55, -0.012,
+       0},
       {y_neck_base, 1.55 * r_neck, 0.75, 0.85, -0.018, 0},
       {y_neck_base + 0.02 * H, 0.8 * r_neck, 1.0, 1.0, -0.015, 0},
   };
@@ -432,15 +463,19 @@ BodyModel::BodyModel(const BodyMeasurements& cm) {
     auto at = [&](double x_factor, double y, double z) {
       return Vector3d(side * hip_x * x_factor, y, z);
     };
-    legs_.push_back(
-        make_limb({at(1.0, y_crotch + 0.05 * H, -0.005), at(0.98, y_crotch - 0.025 * H, -0.004),
-                   at(0.93, 0.5 * (y_crotch + y_knee), 0.0), at(0.88, y_knee, 0.008),
-                   at(0.86, y_calf, -0.012 * s), at(0.83, 0.075 * H, -0.012 * s),
-                   at(0.82, y_ankle, -0.012 * s)},
-                  {leg_radius * r_thigh * 0.92, leg_radius * r_thigh,
-                   leg_radius * 1.02 * 0.5 * (r_thigh + r_knee), leg_radius * r_knee,
-                   leg_radius * r_calf, leg_radius * r_ankle, leg_radius * r_ankle * 1.15},
-                  kLegBlend, Vector3d::UnitX(), kLegFlatness));
+    std::vector<Vector3d> points = {at(1.0, y_crotch + 0.05 * H, -0.005),
+                                    at(0.98, y_crotch - 0.025 * H, -0.004),
+                                    at(0.93, 0.5 * (y_crotch + y_knee), 0.0),
+                                    at(0.88, y_knee, 0.008),
+                                    at(0.86, y_calf, -0.012 * s),
+                                    at(0.83, 0.075 * H, -0.012 * s),
+                                    at(0.82, y_ankle, -0.012 * s)};
+    std::vector<double> radii = {1.02 * r_thigh, r_thigh, 1.02 * 0.5 * (r_thigh + r_knee),
+                                 r_knee,         r_calf,  r_ankle,
+                                 1.15 * r_ankle};
+    for (double& r : radii) r *= leg_radius;
+    resample_chain(points, radii, 18);
+    legs_.push_back(make_limb(points, radii, kLegBlend, Vector3d::UnitX(), kLegFlatness));
     const double ankle_x = side * hip_x * 0.82;
     const double flat = 0.75;
     legs_.push_back(make_limb({Vector3d(ankle_x, 0.75 * 0.036 * s, -0.05 * s),
@@ -461,16 +496,25 @@ BodyModel::BodyModel(const BodyMeasurements& cm) {
     const Vector3d elbow = joint + upper * down;
     const Vector3d forearm_dir = (down + Vector3d(0, 0, 0.15)).normalized();
     const Vector3d wrist = elbow + lower * forearm_dir;
-    arms_.push_back(make_limb(
-        {joint, joint + 0.35 * upper * down, elbow, elbow + 0.25 * lower * forearm_dir, wrist},
-        {1.05 * r_upper_arm, r_upper_arm, 0.82 * r_upper_arm, 0.88 * r_upper_arm, r_wrist},
-        kArmBlend));
+    std::vector<Vector3d> points = {joint, joint + 0.35 * upper * down, elbow,
+                                    elbow + 0.25 * lower * forearm_dir, wrist};
+    std::vector<double> radii = {1.05 * r_upper_arm, r_upper_arm, 0.82 * r_upper_arm,
+                                 0.88 * r_upper_arm, r_wrist};
+    resample_chain(points, radii, 14);
+    arms_.push_back(make_limb(points, radii, kArmBlend));
+    // The armpit's fill: a cone from inside the chest's side to the top of
+    // the upper arm makes the junction one solid (without it, arm and chest
+    // can touch in front and behind and leave a tunnel between them).
+    const double chest_side = (female ? 0.40 : 0.355) * cm.shoulder_width / 100;
+    arms_.push_back(make_limb({Vector3d(side * 0.8 * chest_side, y_armpit + 0.02 * H, -0.012 * s),
+                               joint + 0.3 * upper * down},
+                              {r_upper_arm, r_upper_arm}, kArmBlend));
     // A mitt, flat across the palm (the palms face the thighs), and a thumb
     // pointing forward.
     const Vector3d palm_normal(std::cos(arm_angle) * side, std::sin(arm_angle), 0.0);
     arms_.push_back(make_limb({wrist, wrist + 0.045 * s * forearm_dir,
-                               wrist + 0.095 * s * forearm_dir, wrist + 0.17 * s * forearm_dir},
-                              {r_wrist, 0.042 * s, 0.040 * s, 0.024 * s}, kArmBlend, palm_normal,
+                               wrist + 0.095 * s * forearm_dir, wrist + 0.16 * s * forearm_dir},
+                              {r_wrist, 0.042 * s, 0.041 * s, 0.028 * s}, kArmBlend, palm_normal,
                               0.5));
     arms_.push_back(make_limb({wrist + 0.03 * s * forearm_dir + Vector3d(0, 0, 0.012 * s),
                                wrist + 0.085 * s * forearm_dir + Vector3d(0, 0, 0.04 * s)},
@@ -577,51 +621,73 @@ TriangleMesh make_avatar(const BodyMeasurements& m, const AvatarSettings& settin
   grid.origin.x() = -0.5 * (grid.nx - 1) * grid.cell;
   grid.values.resize(static_cast<size_t>(grid.nx) * static_cast<size_t>(grid.ny) *
                      static_cast<size_t>(grid.nz));
+  const Vector3d base_origin = grid.origin;
   std::vector<Section> sections(static_cast<size_t>(grid.ny));
-  for (int j = 0; j < grid.ny; ++j)
-    sections[static_cast<size_t>(j)] = body.section_at(grid.origin.y() + j * grid.cell);
-  tbb::parallel_for(0, grid.nz, [&](int k) {
+  auto polygonize_body = [&](double shift) {
+    grid.origin = base_origin + Vector3d(0, shift, shift);
     for (int j = 0; j < grid.ny; ++j)
-      for (int i = 0; i < grid.nx; ++i) {
-        const Vector3d p = grid.origin + grid.cell * Vector3d(i, j, k);
-        const bool boundary =
-            i == 0 || j == 0 || k == 0 || i == grid.nx - 1 || j == grid.ny - 1 || k == grid.nz - 1;
-        // A zero sample counts as outside; keep values away from it so no
-        // vertex lands exactly on a grid point (no zero-area triangles).
-        double v = boundary ? 1.0 : body.value(p, sections[static_cast<size_t>(j)]);
-        if (std::abs(v) < 1e-7) v = 1e-7;
-        grid.values[static_cast<size_t>(i) +
-                    static_cast<size_t>(grid.nx) *
-                        (static_cast<size_t>(j) +
-                         static_cast<size_t>(grid.ny) * static_cast<size_t>(k))] =
-            static_cast<float>(v);
-      }
-  });
+      sections[static_cast<size_t>(j)] = body.section_at(grid.origin.y() + j * grid.cell);
+    tbb::parallel_for(0, grid.nz, [&](int k) {
+      for (int j = 0; j < grid.ny; ++j)
+        for (int i = 0; i < grid.nx; ++i) {
+          const Vector3d p = grid.origin + grid.cell * Vector3d(i, j, k);
+          const bool boundary = i == 0 || j == 0 || k == 0 || i == grid.nx - 1 ||
+                                j == grid.ny - 1 || k == grid.nz - 1;
+          // A zero sample counts as outside; keep values away from it so no
+          // vertex lands exactly on a grid point (no zero-area triangles).
+          double v = boundary ? 1.0 : body.value(p, sections[static_cast<size_t>(j)]);
+          if (std::abs(v) < 1e-7) v = 1e-7;
+          grid.values[static_cast<size_t>(i) +
+                      static_cast<size_t>(grid.nx) *
+                          (static_cast<size_t>(j) +
+                           static_cast<size_t>(grid.ny) * static_cast<size_t>(k))] =
+              static_cast<float>(v);
+        }
+    });
 
-  TriangleMesh mesh = polygonize(grid);
-  keep_largest_component(mesh);
-  taubin_smooth(mesh, settings.smoothing_iterations);
-  // Smoothing evens out the triangles; two Newton steps along the field's
+    TriangleMesh result = polygonize(grid);
+    keep_largest_component(result);
+    return result;
+  };
+  // Where two parts of the body nearly touch (the armpits), the grid can
+  // open a tunnel between them; a body is a sphere-like surface (Euler
+  // characteristic V − F/2 = 2 for a closed triangle mesh), so a grid
+  // shifted by a third of a cell is tried when it is not.
+  TriangleMesh mesh;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    mesh = polygonize_body(attempt * grid.cell / 3);
+    if (2 * mesh.vertex_count() - mesh.triangle_count() == 4) break;
+  }
+  // Smoothing evens out the triangles; Newton steps along the field's
   // gradient (central differences) put the vertices back on the surface, so
-  // girths and heights are the model's, not the grid's.
-  tbb::parallel_for(size_t{0}, mesh.positions.size(), [&](size_t v) {
-    Vector3d& p = mesh.positions[v];
-    const double e = 0.1 * grid.cell;
-    auto f = [&](const Vector3d& q) { return body.value(q, body.section_at(q.y())); };
-    for (int it = 0; it < 2; ++it) {
-      const double value = f(p);
-      Vector3d gradient;
-      for (int a = 0; a < 3; ++a) {
-        const Vector3d d = e * Vector3d::Unit(a);
-        gradient[a] = (f(p + d) - f(p - d)) / (2 * e);
+  // girths and heights are the model's, not the grid's. Alternating the two
+  // a few times leaves no trace of the grid's layers.
+  auto project = [&] {
+    tbb::parallel_for(size_t{0}, mesh.positions.size(), [&](size_t v) {
+      Vector3d& p = mesh.positions[v];
+      const double e = 0.1 * grid.cell;
+      auto f = [&](const Vector3d& q) { return body.value(q, body.section_at(q.y())); };
+      for (int it = 0; it < 2; ++it) {
+        const double value = f(p);
+        Vector3d gradient;
+        for (int a = 0; a < 3; ++a) {
+          const Vector3d d = e * Vector3d::Unit(a);
+          gradient[a] = (f(p + d) - f(p - d)) / (2 * e);
+        }
+        const double g2 = gradient.squaredNorm();
+        if (!(g2 > 1e-6)) break;
+        const Vector3d move = (value / g2) * gradient;
+        if (move.norm() > 0.5 * grid.cell) break;  // far from the surface: leave it as smoothed
+        p -= move;
       }
-      const double g2 = gradient.squaredNorm();
-      if (!(g2 > 1e-6)) break;
-      const Vector3d move = (value / g2) * gradient;
-      if (move.norm() > 0.5 * grid.cell) break;  // far from the surface: leave it as smoothed
-      p -= move;
-    }
-  });
+    });
+  };
+  constexpr int kRounds = 3;
+  for (int round = 0; round < kRounds; ++round) {
+    taubin_smooth(mesh, (settings.smoothing_iterations * (round + 1)) / kRounds -
+                            (settings.smoothing_iterations * round) / kRounds);
+    project();
+  }
 
   // Feet at y = 0 and the top of the head at the measured height exactly (the
   // grid and the smoothing move them by under a millimetre or two), the box
