@@ -3,11 +3,15 @@
 // inward per call, as a dress settling in a drape's substeps, and the
 // corrected positions feed the next call. After a warm-up of 20 calls, so
 // the figures are the steady state (most particles resting on the body).
-// Octree (with its candidate cache)
-// against brute force (every triangle tested); counters per call.
+// Octree (with its candidate cache) against brute force (every triangle
+// tested); particles numbered in spatial order (as a cloth's grid rows are)
+// or at random. Counters per call; the CPU column is the whole process's
+// (all threads).
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <optional>
 #include <random>
 #include <string>
@@ -38,10 +42,32 @@ void BM_Resolve(benchmark::State& state) {
   const std::vector<Eigen::Vector3d> normals = vertex_normals(*mesh);
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::size_t> picks(particles);
+  for (std::size_t& pick : picks) {
+    pick = static_cast<std::size_t>(u(rng) * mesh->triangle_count()) % mesh->triangles.size();
+  }
+  if (state.range(2) != 0) {
+    // "ordered": particles numbered so that neighbours in memory are near
+    // on the body, as a cloth's rows are: by the Morton code of their
+    // triangle's first vertex on a 1 mm grid.
+    const auto morton = [&](std::size_t triangle) {
+      const Eigen::Vector3d q =
+          (mesh->positions[static_cast<std::size_t>(mesh->triangles[triangle][0])].array() + 2.0) *
+          1000.0;
+      std::uint64_t code = 0;
+      for (int bit = 0; bit < 21; ++bit) {
+        for (int k = 0; k < 3; ++k) {
+          code |= ((static_cast<std::uint64_t>(q[k]) >> bit) & 1U) << (3 * bit + k);
+        }
+      }
+      return code;
+    };
+    std::sort(picks.begin(), picks.end(),
+              [&](std::size_t a, std::size_t b) { return morton(a) < morton(b); });
+  }
   std::vector<Eigen::Vector3d> x, step;
   for (std::size_t i = 0; i < particles; ++i) {
-    const auto& t = mesh->triangles[static_cast<std::size_t>(u(rng) * mesh->triangle_count()) %
-                                    mesh->triangles.size()];
+    const auto& t = mesh->triangles[picks[i]];
     double b1 = u(rng), b2 = u(rng);
     if (b1 + b2 > 1.0) b1 = 1.0 - b1, b2 = 1.0 - b2;
     const double b0 = 1.0 - b1 - b2;
@@ -82,11 +108,13 @@ void BM_Resolve(benchmark::State& state) {
   state.counters["octree_depth"] = collider.octree().depth();
 }
 BENCHMARK(BM_Resolve)
-    ->ArgNames({"particles", "octree"})
-    ->Args({2500, 1})
-    ->Args({10000, 1})
-    ->Args({2500, 0})
-    ->Args({10000, 0})
+    ->ArgNames({"particles", "octree", "ordered"})
+    ->Args({2500, 1, 1})
+    ->Args({10000, 1, 1})
+    ->Args({2500, 1, 0})
+    ->Args({10000, 1, 0})
+    ->Args({2500, 0, 1})
+    ->Args({10000, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
