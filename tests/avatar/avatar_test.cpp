@@ -105,24 +105,30 @@ INSTANTIATE_TEST_SUITE_P(Sizes, EverySize,
 
 // Bigger sizes have bigger girths (coarse grid: the girths come from the
 // model's surface, not the grid).
-TEST(MakeAvatar, GirthsGrowWithTheSize) {
+class EveryRange : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryRange, GirthsGrowWithTheSize) {
   AvatarSettings coarse;
   coarse.resolution_m = 0.02;
   coarse.smoothing_iterations = 4;
-  for (const std::string prefix : {"women-", "men-"}) {
-    double bust = 0, waist = 0, hips = 0;
-    for (const AvatarSize& size : avatar_sizes()) {
-      if (size.name.rfind(prefix, 0) != 0) continue;
-      const Landmarks l = find_landmarks(make_avatar(size.measurements, coarse));
-      EXPECT_GT(l.girths_cm.at("bust"), bust) << size.name;
-      EXPECT_GT(l.girths_cm.at("waist"), waist) << size.name;
-      EXPECT_GT(l.girths_cm.at("hips"), hips) << size.name;
-      bust = l.girths_cm.at("bust");
-      waist = l.girths_cm.at("waist");
-      hips = l.girths_cm.at("hips");
-    }
+  double bust = 0, waist = 0, hips = 0;
+  int sizes = 0;
+  for (const AvatarSize& size : avatar_sizes()) {
+    if (size.name.rfind(GetParam(), 0) != 0) continue;
+    ++sizes;
+    const Landmarks l = find_landmarks(make_avatar(size.measurements, coarse));
+    EXPECT_GT(l.girths_cm.at("bust"), bust) << size.name;
+    EXPECT_GT(l.girths_cm.at("waist"), waist) << size.name;
+    EXPECT_GT(l.girths_cm.at("hips"), hips) << size.name;
+    bust = l.girths_cm.at("bust");
+    waist = l.girths_cm.at("waist");
+    hips = l.girths_cm.at("hips");
   }
+  EXPECT_GE(sizes, 6);
 }
+
+INSTANTIATE_TEST_SUITE_P(Ranges, EveryRange, ::testing::Values("women", "men"),
+                         [](const auto& param_info) { return std::string(param_info.param); });
 
 }  // namespace
 }  // namespace toile

@@ -627,15 +627,67 @@ TriangleMesh make_avatar(const BodyMeasurements& m, const AvatarSettings& settin
     grid.origin = base_origin + Vector3d(0, shift, shift);
     for (int j = 0; j < grid.ny; ++j)
       sections[static_cast<size_t>(j)] = body.section_at(grid.origin.y() + j * grid.cell);
+    // Coarse to fine: the field on a grid 4 cells apart first; a coarse cell
+    // whose corners are all farther from the surface than twice its diagonal
+    // (a margin for the field being only about a distance) is filled by
+    // trilinear interpolation, which keeps the sign; only cells near the
+    // surface are sampled finely.
+    constexpr int kStep = 4;
+    const int cnx = (grid.nx - 1) / kStep + 2, cny = (grid.ny - 1) / kStep + 2,
+              cnz = (grid.nz - 1) / kStep + 2;
+    auto coarse_index = [&](int i, int j, int k) {
+      return static_cast<size_t>(i) +
+             static_cast<size_t>(cnx) *
+                 (static_cast<size_t>(j) + static_cast<size_t>(cny) * static_cast<size_t>(k));
+    };
+    std::vector<float> coarse(static_cast<size_t>(cnx) * static_cast<size_t>(cny) *
+                              static_cast<size_t>(cnz));
+    tbb::parallel_for(0, cnz, [&](int k) {
+      for (int j = 0; j < cny; ++j) {
+        const double y = grid.origin.y() + kStep * j * grid.cell;
+        const Section section = body.section_at(y);
+        for (int i = 0; i < cnx; ++i)
+          coarse[coarse_index(i, j, k)] = static_cast<float>(
+              body.value(grid.origin + kStep * grid.cell * Vector3d(i, j, k), section));
+      }
+    });
+    const double far = 2.0 * std::sqrt(3.0) * kStep * grid.cell;
+    std::vector<char> near(coarse.size(), 0);
+    for (int k = 0; k + 1 < cnz; ++k)
+      for (int j = 0; j + 1 < cny; ++j)
+        for (int i = 0; i + 1 < cnx; ++i) {
+          bool all_far = true;
+          for (int c = 0; c < 8 && all_far; ++c) {
+            const float v =
+                coarse[coarse_index(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))];
+            all_far = std::abs(v) > far;
+          }
+          near[coarse_index(i, j, k)] = all_far ? 0 : 1;
+        }
     tbb::parallel_for(0, grid.nz, [&](int k) {
       for (int j = 0; j < grid.ny; ++j)
         for (int i = 0; i < grid.nx; ++i) {
-          const Vector3d p = grid.origin + grid.cell * Vector3d(i, j, k);
           const bool boundary = i == 0 || j == 0 || k == 0 || i == grid.nx - 1 ||
                                 j == grid.ny - 1 || k == grid.nz - 1;
+          const int ci = i / kStep, cj = j / kStep, ck = k / kStep;
+          double v = 1.0;
+          if (boundary) {
+            v = 1.0;
+          } else if (near[coarse_index(ci, cj, ck)]) {
+            v = body.value(grid.origin + grid.cell * Vector3d(i, j, k),
+                           sections[static_cast<size_t>(j)]);
+          } else {
+            const double fx = static_cast<double>(i - ci * kStep) / kStep,
+                         fy = static_cast<double>(j - cj * kStep) / kStep,
+                         fz = static_cast<double>(k - ck * kStep) / kStep;
+            v = 0;
+            for (int c = 0; c < 8; ++c)
+              v += ((c & 1) ? fx : 1 - fx) * (((c >> 1) & 1) ? fy : 1 - fy) *
+                   (((c >> 2) & 1) ? fz : 1 - fz) *
+                   coarse[coarse_index(ci + (c & 1), cj + ((c >> 1) & 1), ck + ((c >> 2) & 1))];
+          }
           // A zero sample counts as outside; keep values away from it so no
           // vertex lands exactly on a grid point (no zero-area triangles).
-          double v = boundary ? 1.0 : body.value(p, sections[static_cast<size_t>(j)]);
           if (std::abs(v) < 1e-7) v = 1e-7;
           grid.values[static_cast<size_t>(i) +
                       static_cast<size_t>(grid.nx) *
@@ -659,21 +711,18 @@ TriangleMesh make_avatar(const BodyMeasurements& m, const AvatarSettings& settin
     if (2 * mesh.vertex_count() - mesh.triangle_count() == 4) break;
   }
   // Smoothing evens out the triangles; Newton steps along the field's
-  // gradient (central differences) put the vertices back on the surface, so
+  // gradient (forward differences) put the vertices back on the surface, so
   // girths and heights are the model's, not the grid's. Alternating the two
-  // a few times leaves no trace of the grid's layers.
-  auto project = [&] {
+  // leaves no trace of the grid's layers.
+  auto project = [&](int steps) {
     tbb::parallel_for(size_t{0}, mesh.positions.size(), [&](size_t v) {
       Vector3d& p = mesh.positions[v];
-      const double e = 0.1 * grid.cell;
+      const double e = 0.05 * grid.cell;
       auto f = [&](const Vector3d& q) { return body.value(q, body.section_at(q.y())); };
-      for (int it = 0; it < 2; ++it) {
+      for (int it = 0; it < steps; ++it) {
         const double value = f(p);
         Vector3d gradient;
-        for (int a = 0; a < 3; ++a) {
-          const Vector3d d = e * Vector3d::Unit(a);
-          gradient[a] = (f(p + d) - f(p - d)) / (2 * e);
-        }
+        for (int a = 0; a < 3; ++a) gradient[a] = (f(p + e * Vector3d::Unit(a)) - value) / e;
         const double g2 = gradient.squaredNorm();
         if (!(g2 > 1e-6)) break;
         const Vector3d move = (value / g2) * gradient;
@@ -682,12 +731,12 @@ TriangleMesh make_avatar(const BodyMeasurements& m, const AvatarSettings& settin
       }
     });
   };
-  constexpr int kRounds = 3;
-  for (int round = 0; round < kRounds; ++round) {
-    taubin_smooth(mesh, (settings.smoothing_iterations * (round + 1)) / kRounds -
-                            (settings.smoothing_iterations * round) / kRounds);
-    project();
-  }
+  // Two rounds: the full smoothing and two Newton steps, then a light
+  // smoothing (a third) and one step.
+  taubin_smooth(mesh, settings.smoothing_iterations);
+  project(2);
+  taubin_smooth(mesh, (settings.smoothing_iterations + 2) / 3);
+  project(1);
 
   // Feet at y = 0 and the top of the head at the measured height exactly (the
   // grid and the smoothing move them by under a millimetre or two), the box

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -71,12 +72,60 @@ double convex_hull_perimeter(std::vector<Vector2d> p) {
 // into closed contours (a closed manifold gives closed loops).
 class Slicer {
  public:
-  explicit Slicer(const TriangleMesh& mesh) : mesh_(mesh), distance_(mesh.positions.size()) {}
+  // Triangles are bucketed by height (every bucket they reach), so a
+  // horizontal slice visits only the triangles near its height.
+  explicit Slicer(const TriangleMesh& mesh) : mesh_(mesh), distance_(mesh.positions.size()) {
+    const Eigen::AlignedBox3d box = mesh_bounds(mesh);
+    bottom_ = box.min().y();
+    bucket_height_ = std::max(box.sizes().y(), 1e-9) / kBuckets;
+    std::vector<std::vector<int>> buckets(kBuckets);
+    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+      double lo = std::numeric_limits<double>::max(), hi = -lo;
+      for (int c : mesh.triangles[t]) {
+        lo = std::min(lo, mesh.positions[static_cast<size_t>(c)].y());
+        hi = std::max(hi, mesh.positions[static_cast<size_t>(c)].y());
+      }
+      for (int b = bucket(lo); b <= bucket(hi); ++b)
+        buckets[static_cast<size_t>(b)].push_back(static_cast<int>(t));
+    }
+    bucket_start_.push_back(0);
+    for (const auto& b : buckets) {
+      bucket_triangles_.insert(bucket_triangles_.end(), b.begin(), b.end());
+      bucket_start_.push_back(bucket_triangles_.size());
+    }
+    all_triangles_.resize(mesh.triangles.size());
+    for (size_t t = 0; t < all_triangles_.size(); ++t) all_triangles_[t] = static_cast<int>(t);
+  }
+
+  std::vector<Contour> horizontal(double y) {
+    const size_t b = static_cast<size_t>(bucket(y));
+    const std::span<const int> triangles(bucket_triangles_.data() + bucket_start_[b],
+                                         bucket_start_[b + 1] - bucket_start_[b]);
+    for (int t : triangles)
+      for (int c : mesh_.triangles[static_cast<size_t>(t)])
+        distance_[static_cast<size_t>(c)] = mesh_.positions[static_cast<size_t>(c)].y() - y;
+    return slice_triangles(triangles, Vector3d(0, y, 0), Vector3d::UnitX(), Vector3d::UnitZ());
+  }
 
   std::vector<Contour> slice(const Vector3d& origin, const Vector3d& normal, const Vector3d& u,
                              const Vector3d& v) {
     for (size_t i = 0; i < mesh_.positions.size(); ++i)
       distance_[i] = normal.dot(mesh_.positions[i] - origin);
+    return slice_triangles(all_triangles_, origin, u, v);
+  }
+
+ private:
+  static constexpr int kBuckets = 256;
+
+  int bucket(double y) const {
+    return std::clamp(static_cast<int>(std::floor((y - bottom_) / bucket_height_)), 0,
+                      kBuckets - 1);
+  }
+
+  // Chains the segments of the given triangles (distance_ set for their
+  // vertices) into contours.
+  std::vector<Contour> slice_triangles(std::span<const int> triangles, const Vector3d& origin,
+                                       const Vector3d& u, const Vector3d& v) {
     crossing_.clear();
     points_.clear();
     links_.clear();
@@ -94,7 +143,8 @@ class Slicer {
       }
       return it->second;
     };
-    for (const auto& t : mesh_.triangles) {
+    for (int index : triangles) {
+      const auto& t = mesh_.triangles[static_cast<size_t>(index)];
       std::array<bool, 3> above{};
       for (size_t c = 0; c < 3; ++c) above[c] = distance_[static_cast<size_t>(t[c])] >= 0.0;
       if (above[0] == above[1] && above[1] == above[2]) continue;
@@ -128,7 +178,6 @@ class Slicer {
     return contours;
   }
 
- private:
   void link(int a, int b) {
     auto& l = links_[static_cast<size_t>(a)];
     (l[0] < 0 ? l[0] : l[1]) = b;
@@ -160,6 +209,9 @@ class Slicer {
   std::unordered_map<uint64_t, int> crossing_;
   std::vector<Vector3d> points_;
   std::vector<std::array<int, 2>> links_;
+  double bottom_ = 0, bucket_height_ = 1;
+  std::vector<int> bucket_triangles_, all_triangles_;
+  std::vector<size_t> bucket_start_;
 };
 
 [[noreturn]] void not_a_body(const std::string& why) {
@@ -201,10 +253,7 @@ class BodySections {
   double height() const { return height_; }
   double centre_x() const { return centre_x_; }
 
-  std::vector<Contour> at(double y) {
-    return slicer_.slice(Vector3d(0, y, 0), Vector3d::UnitY(), Vector3d::UnitX(),
-                         Vector3d::UnitZ());
-  }
+  std::vector<Contour> at(double y) { return slicer_.horizontal(y); }
 
   std::vector<Contour> across(const Vector3d& origin, const Vector3d& normal, Vector3d& u,
                               Vector3d& v) {
