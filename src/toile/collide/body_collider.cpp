@@ -88,12 +88,17 @@ TriangleMesh BodyCollider::morton_ordered(const TriangleMesh& body) {
 }
 
 BodyCollider::FloatBox BodyCollider::outward(const Eigen::AlignedBox3d& box) {
-  constexpr float kInfinity = std::numeric_limits<float>::infinity();
+  // Rounding to float moves a value by at most half an ulp ≤ |f|·2⁻²⁴;
+  // stepping |f|·1.2e-7 (≥ |f|·2⁻²³) further out, plus a hair for values
+  // near 0, keeps the float box around the double one (without a libm
+  // call: this runs a few times per particle and call).
+  const auto widen = [](float f) { return std::abs(f) * 1.2e-7f + 1e-30f; };
   FloatBox f;
   for (int k = 0; k < 3; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    f.lo[i] = std::nextafter(static_cast<float>(box.min()[k]), -kInfinity);
-    f.hi[i] = std::nextafter(static_cast<float>(box.max()[k]), kInfinity);
+    const float lo = static_cast<float>(box.min()[k]), hi = static_cast<float>(box.max()[k]);
+    f.lo[i] = lo - widen(lo);
+    f.hi[i] = hi + widen(hi);
   }
   return f;
 }
