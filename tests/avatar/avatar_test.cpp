@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "avatar/body_checks.hpp"
 #include "toile/avatar/avatar.hpp"
@@ -103,32 +105,43 @@ INSTANTIATE_TEST_SUITE_P(Sizes, EverySize,
                            return name;
                          });
 
-// Bigger sizes have bigger girths (coarse grid: the girths come from the
-// model's surface, not the grid).
-class EveryRange : public ::testing::TestWithParam<std::string> {};
+// Bigger sizes have bigger girths, size by size (coarse grid: the girths
+// come from the model's surface, not the grid).
+class NextSize : public ::testing::TestWithParam<std::pair<std::string, std::string>> {};
 
-TEST_P(EveryRange, GirthsGrowWithTheSize) {
+TEST_P(NextSize, HasBiggerGirths) {
   AvatarSettings coarse;
-  coarse.resolution_m = 0.02;
-  coarse.smoothing_iterations = 4;
-  double bust = 0, waist = 0, hips = 0;
-  int sizes = 0;
-  for (const AvatarSize& size : avatar_sizes()) {
-    if (size.name.rfind(GetParam(), 0) != 0) continue;
-    ++sizes;
-    const Landmarks l = find_landmarks(make_avatar(size.measurements, coarse));
-    EXPECT_GT(l.girths_cm.at("bust"), bust) << size.name;
-    EXPECT_GT(l.girths_cm.at("waist"), waist) << size.name;
-    EXPECT_GT(l.girths_cm.at("hips"), hips) << size.name;
-    bust = l.girths_cm.at("bust");
-    waist = l.girths_cm.at("waist");
-    hips = l.girths_cm.at("hips");
-  }
-  EXPECT_GE(sizes, 6);
+  coarse.resolution_m = 0.022;
+  coarse.smoothing_iterations = 3;
+  const Landmarks smaller =
+      find_landmarks(make_avatar(avatar_size(GetParam().first).measurements, coarse));
+  const Landmarks bigger =
+      find_landmarks(make_avatar(avatar_size(GetParam().second).measurements, coarse));
+  for (const std::string girth : {"bust", "waist", "hips"})
+    EXPECT_GT(bigger.girths_cm.at(girth), smaller.girths_cm.at(girth)) << girth;
 }
 
-INSTANTIATE_TEST_SUITE_P(Ranges, EveryRange, ::testing::Values("women", "men"),
-                         [](const auto& param_info) { return std::string(param_info.param); });
+std::vector<std::pair<std::string, std::string>> next_sizes() {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  const auto sizes = avatar_sizes();
+  for (size_t i = 0; i + 1 < sizes.size(); ++i)
+    if (sizes[i].name.substr(0, 3) == sizes[i + 1].name.substr(0, 3))  // "wom" / "men"
+      pairs.emplace_back(sizes[i].name, sizes[i + 1].name);
+  return pairs;
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, NextSize, ::testing::ValuesIn(next_sizes()),
+                         [](const auto& param_info) {
+                           std::string name =
+                               param_info.param.first + "_to_" + param_info.param.second;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+TEST(NextSize, CoversBothRanges) {
+  EXPECT_EQ(next_sizes().size(), 11u);
+}
 
 }  // namespace
 }  // namespace toile
