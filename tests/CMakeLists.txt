@@ -5,10 +5,11 @@ include(GoogleTest)
 # it skip with a message when it is absent.
 set(TOILE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 
-# toile_module_test(NAME LIBRARIES lib... SOURCES file...): a test program
-# that links only the libraries it names.
+# toile_module_test(NAME LIBRARIES lib... SOURCES file... [LABELS label...]):
+# a test program that links only the libraries it names. The sanitizer run
+# of `make test` leaves out the tests labelled `slow`.
 function(toile_module_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LIBRARIES;SOURCES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LIBRARIES;SOURCES;LABELS")
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} toile_warnings GTest::gtest_main
                         nlohmann_json::nlohmann_json)
@@ -17,7 +18,7 @@ function(toile_module_test name)
     TOILE_SHARED_DATA="${TOILE_SHARED_DATA}"
     TOILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TOILE_CLI="$<TARGET_FILE:toile>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${arg_LABELS}")
 endfunction()
 
 # toile_test(NAME file...): a test program of the image-to-sim core.
@@ -35,6 +36,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/pattern/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mesh/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/collide/tests.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/avatar/tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/render/tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/avatar/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/drape/tests.cmake)
 add_dependencies(cli_tests toile)

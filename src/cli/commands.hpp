@@ -5,8 +5,13 @@
 // toile::InputError / toile::OutputError, which main() reports.
 
 #include <functional>
+#include <string>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
+
+#include "toile/drape/drape.hpp"
+#include "toile/mesh/mesh_io.hpp"
 
 namespace toile::cli {
 
@@ -21,5 +26,28 @@ using Runner = std::function<int()>;
 Runner add_map_command(CLI::App& app);
 Runner add_demo_command(CLI::App& app);
 Runner add_pattern_command(CLI::App& app);
+Runner add_drape_command(CLI::App& app);
+
+/// The built-in garment `toile drape` drapes without --pattern.
+inline constexpr std::string_view kDefaultDrapeGarment = "sleeveless_dress";
+
+/// What `toile drape` does; `toile demo` runs one too.
+struct DrapeJob {
+  std::string body, avatar, landmarks;  ///< no body file: the avatar (default size)
+  ImportOptions import_options;
+  std::string pattern, garment, fabric;  ///< no pattern: the built-in sample `garment`
+  double grid_cm = 2.0;
+  PlacementMode placement = PlacementMode::kPattern;
+  Integrator integrator = Integrator::kXpbd;
+  bool no_octree = false;
+  DrapeStage stop_after = DrapeStage::kDraped;
+  std::string glb = "drape.glb", obj, renders, report;  ///< empty: not written
+  int render_size = 1024;
+  bool quiet = false;
+};
+
+/// Runs a drape job; returns 0, or 1 when the seams did not close (the
+/// outputs are still written).
+int run_drape(const DrapeJob& job);
 
 }  // namespace toile::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add(toile::cli::add_map_command);
   add(toile::cli::add_demo_command);
   add(toile::cli::add_pattern_command);
+  add(toile::cli::add_drape_command);
 
   try {
     app.parse(argc, argv);

@@ -7,8 +7,8 @@ target_link_libraries(toile_base PRIVATE toile_warnings)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/mesh/sources.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/collide/sources.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/avatar/sources.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/render/sources.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/avatar/sources.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render/sources.cmake)
 
 # image, warp, mapping, pattern, sim.
 add_library(toile_core
@@ -39,3 +39,6 @@ target_link_libraries(toile_core
   PUBLIC toile_base toile_collide toile::opencv TBB::tbb
   PRIVATE toile_warnings pugixml::pugixml nlohmann_json::nlohmann_json)
 target_link_libraries(toile_core PUBLIC Eigen3::Eigen)
+
+# drape/ sits on everything above.
+include(${CMAKE_CURRENT_SOURCE_DIR}/drape/sources.cmake)

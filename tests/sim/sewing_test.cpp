@@ -138,11 +138,12 @@ TEST(SewingSchedule, AlternatesPhasesUntilACap) {
   // A tolerance no seam reaches, so the caps end the run: phases of 3
   // (unload), 2 (load), 3 (unload) steps, then the phase cap.
   const FabricProperties& fabric = fabric_preset("cotton_shirting");
-  SewingSettings sewing{.unload_steps = 3,
-                        .load_steps = 2,
-                        .max_phases = 3,
-                        .max_steps = 100,
-                        .gap_tolerance = 1e-15};
+  SewingSettings sewing;
+  sewing.unload_steps = 3;
+  sewing.load_steps = 2;
+  sewing.max_phases = 3;
+  sewing.max_steps = 100;
+  sewing.gap_tolerance = 1e-15;
   ClothModel model = two_rectangles();
   SewingReport report = sew(model, fabric, SolverSettings{}, sewing);
   EXPECT_FALSE(report.sewn);

@@ -45,9 +45,12 @@ struct ConstraintTarget {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
 };
 
-/// Two particles, on one piece or two, to be sewn together.
+/// Two particles, on one piece or two, to be sewn together, and the seam
+/// they belong to (an index into the garment's seams; −1 when there is no
+/// garment), so that an open seam can be named.
 struct SeamPair {
   int a = 0, b = 0;
+  int seam = -1;
 };
 
 struct ClothModel {

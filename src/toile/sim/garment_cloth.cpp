@@ -28,7 +28,8 @@ ClothModel garment_cloth(const Garment& garment, double grid_cm, const PiecePlac
     }
     pieces.emplace(piece.name, std::make_pair(first, std::move(mesh)));
   }
-  for (const Seam& seam : garment.seams) {
+  for (std::size_t k = 0; k < garment.seams.size(); ++k) {
+    const Seam& seam = garment.seams[k];
     const Piece& a = *garment.find_piece(seam.a.piece);
     const Piece& b = *garment.find_piece(seam.b.piece);
     const auto& [first_a, mesh_a] = pieces.at(a.name);
@@ -36,7 +37,7 @@ ClothModel garment_cloth(const Garment& garment, double grid_cm, const PiecePlac
     for (const auto& [pa, pb] :
          pair_seam(mesh_a, span_particles(mesh_a, a, seam.a.span), mesh_b,
                    span_particles(mesh_b, b, seam.b.span), seam.same_direction)) {
-      if (first_a + pa != first_b + pb) model.seams.push_back({first_a + pa, first_b + pb});
+      if (first_a + pa != first_b + pb) model.seams.push_back({first_a + pa, first_b + pb, static_cast<int>(k)});
     }
   }
   return model;

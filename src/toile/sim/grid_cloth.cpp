@@ -58,7 +58,7 @@ int append_piece(ClothModel& model, const ClothModel& piece) {
     c.particle += offset;
     model.constraints.push_back(c);
   }
-  for (SeamPair s : piece.seams) model.seams.push_back({s.a + offset, s.b + offset});
+  for (SeamPair s : piece.seams) model.seams.push_back({s.a + offset, s.b + offset, s.seam});
   return offset;
 }
 

@@ -70,6 +70,7 @@ SewingReport sew(ClothModel& model, const FabricProperties& fabric, const Solver
       ++report.steps;
       report.max_gap.push_back(gap());
       report.sewn = report.max_gap.back() < sewing.gap_tolerance;
+      if (sewing.on_step) sewing.on_step(report.steps, report.max_gap.back(), solver.state());
       if (report.sewn) break;
     }
   }

@@ -6,6 +6,7 @@
 // as in animation), until every seam has closed. Then the seam springs go and
 // each sewn pair is welded into one particle, so the pieces become one cloth.
 
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct SewingSettings {
   /// Air drag while sewing (1/s), replacing the solver settings' drag: the
   /// seams must close without the pieces swinging through each other.
   double drag = 20.0;
+  /// Called after every step with the steps so far, the largest seam gap
+  /// (m) and the solver's state, for progress lines.
+  std::function<void(int step, double gap, const ClothState& state)> on_step;
 };
 
 struct SewingReport {

@@ -1,0 +1,256 @@
+// `toile drape`: dress a body (a body file or the built-in avatar) in a
+// garment (a pattern file or a built-in sample) and write the result as
+// glTF/OBJ, preview renders and a JSON report.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "cli/commands.hpp"
+#include "toile/avatar/avatar.hpp"
+#include "toile/drape/drape_output.hpp"
+#include "toile/error.hpp"
+#include "toile/file_io.hpp"
+#include "toile/image/image_io.hpp"
+#include "toile/pattern/pattern_file.hpp"
+#include "toile/pattern/sample_garments.hpp"
+#include "toile/render/offscreen.hpp"
+
+namespace fs = std::filesystem;
+
+namespace toile::cli {
+namespace {
+
+render::SceneMesh scene_mesh(const NamedMesh& named) {
+  render::SceneMesh out;
+  for (const Eigen::Vector3d& p : named.mesh.positions) {
+    for (int k = 0; k < 3; ++k) out.positions.push_back(static_cast<float>(p[k]));
+  }
+  for (const Eigen::Vector3d& n : named.mesh.normals) {
+    for (int k = 0; k < 3; ++k) out.normals.push_back(static_cast<float>(n[k]));
+  }
+  for (const auto& t : named.mesh.triangles) {
+    for (int v : t) out.indices.push_back(static_cast<std::uint32_t>(v));
+  }
+  out.base_color = named.base_colour.head<3>().cast<float>();
+  out.two_sided = named.double_sided;
+  if (named.double_sided) {  // cloth: matte
+    out.shininess = 8.0f;
+    out.specular = 0.05f;
+  }
+  return out;
+}
+
+// Front, back, left, right and three-quarter views of the dressed body.
+void write_renders(const fs::path& dir, const DrapeBody& body, const ClothModel& cloth, int size,
+                   bool quiet) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError("cannot create " + dir.string() + ": " + ec.message());
+  const NamedMesh body_named = body_mesh(body);
+  const NamedMesh garment_named = garment_mesh(cloth);
+  render::Scene scene;
+  scene.meshes = {scene_mesh(body_named), scene_mesh(garment_named)};
+  Eigen::AlignedBox3d box = mesh_bounds(body_named.mesh);
+  box.extend(mesh_bounds(garment_named.mesh));
+  render::OffscreenRenderer renderer;
+  renderer.set_scene(scene);
+  for (const render::View view : render::all_views) {
+    const render::RenderImage image =
+        renderer.render(render::view_camera(box, view, 1.0), size, size);
+    const cv::Mat rgba(image.height, image.width, CV_8UC4,
+                       const_cast<std::uint8_t*>(image.rgba.data()));
+    cv::Mat bgr;
+    cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+    const fs::path file = dir / (std::string(render::view_name(view)) + ".png");
+    save_image(file, bgr);
+    if (!quiet) std::printf("wrote %s\n", file.c_str());
+  }
+}
+
+// The garment to drape: by name from a pattern file (the first without a
+// name), or a built-in sample.
+Garment choose_garment(const DrapeJob& job, std::vector<std::string>& notes) {
+  if (job.pattern.empty()) {
+    return make_sample_garment(job.garment.empty() ? std::string(kDefaultDrapeGarment) : job.garment);
+  }
+  PatternFile file = load_pattern_file(job.pattern);
+  std::vector<Garment>& garments = file.pattern.garments;
+  if (job.garment.empty()) {
+    if (garments.size() > 1) {
+      notes.push_back(job.pattern + " has " + std::to_string(garments.size()) +
+                      " garments; draped the first, '" + garments[0].name + "' (pick one with --garment)");
+    }
+    return garments.at(0);
+  }
+  for (Garment& g : garments) {
+    if (g.name == job.garment) return g;
+  }
+  throw InputError(job.pattern + ": no garment named '" + job.garment + "'");
+}
+
+// A progress line on a terminal, redrawn at most ten times a second.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled && isatty(fileno(stderr))) {}
+  ~ProgressLine() {
+    if (shown_) std::fputc('\n', stderr);
+  }
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+  void update(const DrapeProgress& p) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (shown_ && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    shown_ = true;
+    std::fprintf(stderr, "\r%-8.*s step %5d  seam gap %7.2f mm  max speed %6.3f m/s ",
+                 static_cast<int>(p.phase.size()), p.phase.data(), p.step, 1e3 * p.seam_gap,
+                 p.max_speed);
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point last_;
+};
+
+}  // namespace
+
+int run_drape(const DrapeJob& job) {
+  if (!job.body.empty() && !job.avatar.empty()) {
+    throw UsageError("give either --body or --avatar, not both");
+  }
+  DrapeSettings settings;
+  settings.grid_cm = job.grid_cm;
+  settings.collider.use_octree = !job.no_octree;
+  settings.placement.mode = job.placement;
+  settings.solver.integrator = job.integrator;
+  settings.stop_after = job.stop_after;
+
+  std::vector<std::string> notes;
+  const Garment garment = choose_garment(job, notes);
+  const std::string fabric = !job.fabric.empty()      ? job.fabric
+                             : !garment.fabric.empty() ? garment.fabric
+                                                       : std::string("cotton_shirting");
+  settings.fabric = fabric_preset(fabric);
+
+  const DrapeBody body =
+      job.body.empty()
+          ? avatar_body(job.avatar.empty() ? kDefaultAvatarSize : job.avatar)
+          : load_body(job.body, job.import_options,
+                      job.landmarks.empty() ? std::nullopt
+                                            : std::optional<fs::path>(job.landmarks));
+
+  DrapeResult result;
+  {
+    ProgressLine line(!job.quiet);
+    settings.on_progress = [&](const DrapeProgress& p) { line.update(p); };
+    result = drape(garment, body, settings);
+  }
+  DrapeReport& report = result.report;
+  report.notes.insert(report.notes.begin(), notes.begin(), notes.end());
+
+  if (!job.glb.empty()) write_drape_glb(job.glb, body, result.cloth);
+  if (!job.obj.empty()) write_drape_obj(job.obj, body, result.cloth);
+  if (!job.renders.empty()) write_renders(job.renders, body, result.cloth, job.render_size, job.quiet);
+  if (!job.report.empty()) {
+    nlohmann::json j = drape_report_json(report);
+    j["garment"] = garment.name;
+    j["body"] = body.source;
+    j["fabric"] = fabric;
+    j["grid_cm"] = job.grid_cm;
+    write_file_atomically(job.report, j.dump(2) + "\n");
+  }
+  if (!job.quiet) {
+    for (const std::string& n : report.notes) std::printf("note: %s\n", n.c_str());
+    std::printf(
+        "draped %s on %s: %d particles, %d body triangles, %.2f s (sewing %.2f s, settling %.2f "
+        "s), seam gap %.2f mm, %d particles inside the body, strain p99 %.3f\n",
+        garment.name.c_str(), body.source.c_str(), report.particles, report.body_triangles,
+        report.seconds_total, report.seconds_sewing, report.seconds_settle,
+        report.seam_gap_max_mm, report.penetrating_particles, report.strain_p99);
+    if (!job.glb.empty()) std::printf("wrote %s\n", job.glb.c_str());
+    if (!job.obj.empty()) std::printf("wrote %s\n", job.obj.c_str());
+    if (!job.report.empty()) std::printf("wrote %s\n", job.report.c_str());
+  }
+  if (!report.sewn && job.stop_after != DrapeStage::kArranged) {
+    std::fprintf(stderr, "toile: the seams did not close (largest gap %.2f mm)\n",
+                 report.seam_gap_max_mm);
+    return 1;
+  }
+  return 0;
+}
+
+Runner add_drape_command(CLI::App& app) {
+  auto job = std::make_shared<DrapeJob>();
+  CLI::App* cmd = app.add_subcommand(
+      "drape", "Sew a garment and drape it on a body (the built-in avatar and sample by default)");
+  cmd->add_option("--body", job->body, "Body mesh (OBJ, glTF/GLB, FBX, PLY, STL, DAE)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--avatar", job->avatar,
+                  "Built-in avatar size (" + std::string(kDefaultAvatarSize) + " by default)");
+  const std::map<std::string, LengthUnit> units{{"auto", LengthUnit::kAuto},
+                                                {"m", LengthUnit::kMetre},
+                                                {"cm", LengthUnit::kCentimetre},
+                                                {"mm", LengthUnit::kMillimetre}};
+  cmd->add_option("--units", job->import_options.unit, "Body file units")
+      ->transform(CLI::CheckedTransformer(units))
+      ->default_str("auto");
+  const std::map<std::string, UpAxis> axes{
+      {"auto", UpAxis::kAuto}, {"x", UpAxis::kX}, {"y", UpAxis::kY}, {"z", UpAxis::kZ}};
+  cmd->add_option("--up", job->import_options.up, "Body file up axis")
+      ->transform(CLI::CheckedTransformer(axes))
+      ->default_str("auto");
+  cmd->add_option("--landmarks", job->landmarks, "Landmark side file overriding found landmarks")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--pattern", job->pattern, "Pattern file (.cloth or .json)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--garment", job->garment,
+                  "Garment by name: in --pattern, or a built-in sample (" +
+                      std::string(kDefaultDrapeGarment) + " by default)");
+  cmd->add_option("--fabric", job->fabric, "Fabric preset (the garment's, or cotton_shirting)");
+  cmd->add_option("--grid", job->grid_cm, "Particle spacing (cm)")
+      ->check(CLI::Range(0.25, 10.0))
+      ->capture_default_str();
+  const std::map<std::string, PlacementMode> placements{{"pattern", PlacementMode::kPattern},
+                                                        {"auto", PlacementMode::kAuto}};
+  cmd->add_option("--placement", job->placement,
+                  "pattern: keep a pattern's own 3D placement when it fits the body; auto: "
+                  "arrange by the body's landmarks")
+      ->transform(CLI::CheckedTransformer(placements))
+      ->default_str("pattern");
+  const std::map<std::string, Integrator> solvers{{"xpbd", Integrator::kXpbd},
+                                                  {"explicit", Integrator::kExplicit}};
+  cmd->add_option("--solver", job->integrator, "xpbd, or the paper's explicit integrator")
+      ->transform(CLI::CheckedTransformer(solvers))
+      ->default_str("xpbd");
+  const std::map<std::string, DrapeStage> stages{{"arranged", DrapeStage::kArranged},
+                                                 {"sewn", DrapeStage::kSewn},
+                                                 {"draped", DrapeStage::kDraped}};
+  cmd->add_option("--stop-after", job->stop_after,
+                  "Write the garment as arranged, sewn (not merged) or draped")
+      ->transform(CLI::CheckedTransformer(stages))
+      ->default_str("draped");
+  cmd->add_flag("--no-octree", job->no_octree,
+                "Test every body triangle (the brute-force reference)");
+  cmd->add_option("-o,--output", job->glb, "glTF binary of the dressed body")->capture_default_str();
+  cmd->add_option("--obj", job->obj, "OBJ of the dressed body (objects body and garment)");
+  cmd->add_option("--renders", job->renders, "Folder for front/back/left/right/three-quarter PNGs");
+  cmd->add_option("--render-size", job->render_size, "Render width and height (px)")
+      ->check(CLI::Range(16, render::max_render_size))
+      ->capture_default_str();
+  cmd->add_option("--report", job->report, "JSON report of the run");
+  cmd->add_flag("-q,--quiet", job->quiet, "No progress line or summary");
+  return [job] { return run_drape(*job); };
+}
+
+}  // namespace toile::cli

@@ -1,0 +1,85 @@
+#include "toile/drape/body.hpp"
+
+#include <limits>
+
+#include "toile/avatar/avatar.hpp"
+#include "toile/collide/point_triangle.hpp"
+#include "toile/error.hpp"
+
+namespace toile {
+
+DrapeBody load_body(const std::filesystem::path& file, const ImportOptions& options,
+                    const std::optional<std::filesystem::path>& landmark_file) {
+  ImportedMesh imported = import_mesh(file, options);
+  DrapeBody body;
+  body.source = file.string();
+  body.mesh = std::move(imported.mesh);
+  body.to_file_axes = imported.rotation.transpose();
+  body.warnings = std::move(imported.warnings);
+  try {
+    body.landmarks = find_landmarks(body.mesh);
+  } catch (const InputError& e) {
+    throw InputError(file.string() + ": " + e.what());
+  }
+  if (landmark_file) apply_landmark_overrides(body.landmarks, *landmark_file);
+  return body;
+}
+
+DrapeBody avatar_body(std::string_view size) {
+  DrapeBody body;
+  body.source = "avatar " + std::string(size);
+  body.mesh = make_avatar(avatar_size(size).measurements);
+  body.landmarks = find_landmarks(body.mesh);
+  return body;
+}
+
+namespace {
+
+Eigen::Vector3d triangle_normal(const TriangleMesh& body, int t) {
+  const auto& v = body.triangles[static_cast<std::size_t>(t)];
+  const Eigen::Vector3d& a = body.positions[static_cast<std::size_t>(v[0])];
+  const Eigen::Vector3d& b = body.positions[static_cast<std::size_t>(v[1])];
+  const Eigen::Vector3d& c = body.positions[static_cast<std::size_t>(v[2])];
+  return (b - a).cross(c - a).normalized();
+}
+
+}  // namespace
+
+BodyAnchor anchor_near(const TriangleMesh& body, const Eigen::Vector3d& point,
+                       double normal_offset) {
+  if (body.triangles.empty()) throw InputError("anchor: the body has no triangles");
+  // Once per constraint point, so every triangle is visited.
+  BodyAnchor best;
+  best.normal_offset = normal_offset;
+  double best_distance2 = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < body.triangles.size(); ++t) {
+    const auto& v = body.triangles[t];
+    const Eigen::Vector3d& a = body.positions[static_cast<std::size_t>(v[0])];
+    const Eigen::Vector3d& b = body.positions[static_cast<std::size_t>(v[1])];
+    const Eigen::Vector3d& c = body.positions[static_cast<std::size_t>(v[2])];
+    const Eigen::Vector3d q = closest_point_on_triangle(point, a, b, c);
+    const double d2 = (q - point).squaredNorm();
+    if (d2 >= best_distance2) continue;
+    // Barycentric coordinates of q (Ericson §3.4), from the sub-areas.
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double area2 = n.squaredNorm();
+    if (!(area2 > 0.0)) continue;
+    const double u = (c - b).cross(q - b).dot(n) / area2;
+    const double w = (b - a).cross(q - a).dot(n) / area2;
+    best_distance2 = d2;
+    best.triangle = static_cast<int>(t);
+    best.barycentric = Eigen::Vector3d(u, 1.0 - u - w, w);
+  }
+  return best;
+}
+
+Eigen::Vector3d anchor_position(const TriangleMesh& body, const BodyAnchor& anchor) {
+  const auto& v = body.triangles[static_cast<std::size_t>(anchor.triangle)];
+  const Eigen::Vector3d on_surface =
+      anchor.barycentric[0] * body.positions[static_cast<std::size_t>(v[0])] +
+      anchor.barycentric[1] * body.positions[static_cast<std::size_t>(v[1])] +
+      anchor.barycentric[2] * body.positions[static_cast<std::size_t>(v[2])];
+  return on_surface + anchor.normal_offset * triangle_normal(body, anchor.triangle);
+}
+
+}  // namespace toile

@@ -1,0 +1,56 @@
+#pragma once
+// The body a garment is draped on: its mesh in the simulation frame (metres,
+// y up, facing +z), its landmarks, and the way back to the body file's own
+// axes for export. And body anchors: points fixed in the local frame of a
+// body triangle, which is how constraint points hold on to the body (issue 4).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "toile/avatar/landmarks.hpp"
+#include "toile/mesh/mesh_io.hpp"
+#include "toile/mesh/triangle_mesh.hpp"
+
+namespace toile {
+
+struct DrapeBody {
+  std::string source;  ///< the body file, or "avatar <size>"
+  TriangleMesh mesh;   ///< m, y up: the simulation frame
+  Landmarks landmarks;
+  /// From the simulation frame to the body file's own axes (still metres):
+  /// the inverse of the import's rotation.
+  Eigen::Matrix3d to_file_axes = Eigen::Matrix3d::Identity();
+  std::vector<std::string> warnings;  ///< the import's findings (holes, guessed units, …)
+};
+
+/// Imports a body file (import_mesh) and finds its landmarks, then applies
+/// the landmark side file when one is given. Throws InputError naming the file.
+DrapeBody load_body(const std::filesystem::path& file, const ImportOptions& options = {},
+                    const std::optional<std::filesystem::path>& landmark_file = std::nullopt);
+
+/// The built-in avatar of a named size (avatar_sizes()) with its landmarks.
+DrapeBody avatar_body(std::string_view size);
+
+/// A point fixed in the local frame of a body triangle: barycentric
+/// coordinates on it, then a distance along its normal (m). It moves with
+/// the triangle if the body is posed.
+struct BodyAnchor {
+  int triangle = 0;
+  Eigen::Vector3d barycentric = Eigen::Vector3d(1.0, 0.0, 0.0);
+  double normal_offset = 0.0;
+};
+
+/// The anchor at the point of `body` nearest to `point` (m), lifted by
+/// `normal_offset` (m) along that triangle's normal.
+BodyAnchor anchor_near(const TriangleMesh& body, const Eigen::Vector3d& point,
+                       double normal_offset);
+
+/// Where an anchor is (m).
+Eigen::Vector3d anchor_position(const TriangleMesh& body, const BodyAnchor& anchor);
+
+}  // namespace toile

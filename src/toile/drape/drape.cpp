@@ -1,0 +1,200 @@
+#include "toile/drape/drape.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+
+#include "toile/error.hpp"
+#include "toile/sim/garment_cloth.hpp"
+
+namespace toile {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double max_speed(const ClothState& state) {
+  double v2 = 0.0;
+  for (const Eigen::Vector3d& v : state.velocities) v2 = std::max(v2, v.squaredNorm());
+  return std::sqrt(v2);
+}
+
+// The particle of piece `piece` nearest to its point `point_cm`.
+int nearest_particle(const ClothModel& model, int piece, const Vec2& point_cm) {
+  int best = -1;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < model.particle_count(); ++i) {
+    if (model.piece[static_cast<std::size_t>(i)] != piece) continue;
+    const double d2 = (model.uv_cm[static_cast<std::size_t>(i)] - point_cm).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = i;
+    }
+  }
+  return best;
+}
+
+// Holds each constraint point at its landmark: at the body triangle nearest
+// the landmark, lifted by the distance the collider keeps the cloth at.
+void add_constraint_points(ClothModel& model, const Garment& garment, const DrapeBody& body,
+                           double offset) {
+  for (const ConstraintPoint& c : garment.constraints) {
+    const auto piece = std::find_if(garment.pieces.begin(), garment.pieces.end(),
+                                    [&](const Piece& p) { return p.name == c.piece; });
+    const int particle =
+        nearest_particle(model, static_cast<int>(piece - garment.pieces.begin()), c.point_cm);
+    if (particle < 0) {
+      throw InputError("garment '" + garment.name + "': piece '" + c.piece +
+                       "' has no particles for its constraint point");
+    }
+    const BodyAnchor anchor = anchor_near(body.mesh, body.landmarks.at(c.landmark), offset);
+    model.constraints.push_back({particle, anchor_position(body.mesh, anchor)});
+  }
+}
+
+void measure_strain(const ClothModel& cloth, DrapeReport& report) {
+  std::vector<double> strains;
+  for (const Spring& s : cloth.springs) {
+    if (s.kind != SpringKind::kStructural) continue;
+    const double length = (cloth.positions[static_cast<std::size_t>(s.b)] -
+                           cloth.positions[static_cast<std::size_t>(s.a)])
+                              .norm();
+    strains.push_back(std::abs(length - s.rest_length) / s.rest_length);
+  }
+  if (strains.empty()) return;
+  report.strain_max = *std::max_element(strains.begin(), strains.end());
+  const auto p99 = strains.begin() + static_cast<std::ptrdiff_t>(0.99 * (strains.size() - 1));
+  std::nth_element(strains.begin(), p99, strains.end());
+  report.strain_p99 = *p99;
+}
+
+void measure_penetration(const ClothModel& cloth, const BodyCollider& collider,
+                         DrapeReport& report) {
+  constexpr double kSearch = 0.05;  // m: deeper than any cloth could be pushed in
+  for (const Eigen::Vector3d& p : cloth.positions) {
+    const double d = collider.signed_distance(p, kSearch);
+    if (d < 0.0) {
+      ++report.penetrating_particles;
+      report.penetration_max_mm = std::max(report.penetration_max_mm, -1e3 * d);
+    }
+  }
+}
+
+// Names the seams still open after sewing, widest first, for the notes.
+void note_open_seams(const ClothModel& model, const Garment& garment, double tolerance,
+                     DrapeReport& report) {
+  std::map<int, double> widest;  // seam → its largest gap (m)
+  for (const SeamPair& s : model.seams) {
+    const double gap = (model.positions[static_cast<std::size_t>(s.b)] -
+                        model.positions[static_cast<std::size_t>(s.a)])
+                           .norm();
+    if (gap >= tolerance) widest[s.seam] = std::max(widest[s.seam], gap);
+  }
+  for (const auto& [seam, gap] : widest) {
+    const std::string name = seam >= 0 && seam < static_cast<int>(garment.seams.size())
+                                 ? garment.seams[static_cast<std::size_t>(seam)].name
+                                 : std::to_string(seam);
+    char line[160];
+    std::snprintf(line, sizeof line, "seam %s is still open by %.1f mm", name.c_str(), 1e3 * gap);
+    report.notes.push_back(line);
+  }
+}
+
+void throw_if_unstable(const StepReport& step, const char* phase) {
+  if (step.ok()) return;
+  throw InputError(std::string("the simulation became unstable while ") + phase + " (step " +
+                   std::to_string(step.step) + ", particle " + std::to_string(step.particle) +
+                   (step.status == StepStatus::kNotFinite ? " is not finite"
+                                                          : " moves faster than the limit") +
+                   "); try a smaller time step, more substeps or a coarser grid");
+}
+
+}  // namespace
+
+ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
+                         const BodyCollider& collider, const DrapeSettings& settings,
+                         DrapeReport& report) {
+  validate_garment(garment);
+  BodyPlacement placement = place_on_body(garment, body, collider, settings.placement);
+  report.used_pattern_placement = placement.uses_pattern_placement;
+  report.notes.insert(report.notes.end(), placement.notes.begin(), placement.notes.end());
+  report.notes.insert(report.notes.end(), body.warnings.begin(), body.warnings.end());
+  ClothModel model = garment_cloth(garment, settings.grid_cm, placement.place);
+  add_constraint_points(model, garment, body,
+                        0.5 * settings.fabric.thickness + settings.collider.skin_offset);
+  return model;
+}
+
+DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSettings& settings) {
+  const Clock::time_point start = Clock::now();
+  DrapeResult result;
+  DrapeReport& report = result.report;
+  const BodyCollider collider(body.mesh, settings.collider);
+  ClothModel model = prepare_cloth(garment, body, collider, settings, report);
+  const auto finish = [&](ClothModel cloth) {
+    result.cloth = std::move(cloth);
+    report.particles = result.cloth.particle_count();
+    report.springs = static_cast<int>(result.cloth.springs.size());
+    report.body_triangles = body.mesh.triangle_count();
+    const CollisionCounters counters = collider.counters();
+    report.collision_tests = counters.triangle_tests;
+    report.collision_queries = counters.particle_queries;
+    measure_strain(result.cloth, report);
+    measure_penetration(result.cloth, collider, report);
+    report.seconds_total = seconds_since(start);
+    return std::move(result);
+  };
+  if (settings.stop_after == DrapeStage::kArranged) {
+    report.seam_gap_max_mm = 1e3 * max_seam_gap(model.positions, model.seams);
+    return finish(std::move(model));
+  }
+
+  // Sewing, against the body.
+  const auto progress = [&](std::string_view phase, int step, double gap, const ClothState& s) {
+    if (settings.on_progress) settings.on_progress({phase, step, gap, max_speed(s)});
+  };
+  SewingSettings sewing = settings.sewing;
+  sewing.on_step = [&](int step, double gap, const ClothState& state) {
+    progress("sewing", step, gap, state);
+  };
+  // Sewn frictionless: seams pull their pieces across the body (over a
+  // shoulder, under an arm), and friction would hold them where they touch.
+  FabricProperties sewing_fabric = settings.fabric;
+  sewing_fabric.friction = 0.0;
+  const Collider* colliders[] = {&collider};
+  const SewingReport sewn = sew(model, sewing_fabric, settings.solver, sewing, colliders);
+  throw_if_unstable(sewn.stop, "sewing");
+  report.sewn = sewn.sewn;
+  report.sewing_steps = sewn.steps;
+  report.seam_gap_max_mm = 1e3 * sewn.max_gap.back();
+  if (!report.sewn) note_open_seams(model, garment, settings.sewing.gap_tolerance, report);
+  report.seconds_sewing = seconds_since(start);
+  if (settings.stop_after == DrapeStage::kSewn) return finish(std::move(model));
+
+  // Merging, then draping until at rest.
+  const Clock::time_point settle_start = Clock::now();
+  MergedCloth merged = merge_sewn_pieces(model);
+  ClothSolver solver(merged.model, settings.fabric, settings.solver);
+  solver.add_collider(collider);
+  for (int step = 1; step <= settings.max_settle_steps; ++step) {
+    throw_if_unstable(solver.step(kLoadPhase), "settling");
+    report.settle_steps = step;
+    report.max_speed = max_speed(solver.state());
+    progress("settling", step, 0.0, solver.state());
+    if (step >= settings.min_settle_steps && report.max_speed < settings.rest_speed) {
+      report.at_rest = true;
+      break;
+    }
+  }
+  merged.model.positions = solver.state().positions;
+  report.seconds_settle = seconds_since(settle_start);
+  return finish(std::move(merged.model));
+}
+
+}  // namespace toile

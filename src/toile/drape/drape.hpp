@@ -1,0 +1,93 @@
+#pragma once
+// The draping pipeline (DESIGN.md, data flow): a garment's pieces are
+// discretised, arranged around the body, sewn with the paper's unload/load
+// schedule (paper-notes §3.3) against the body, merged into one cloth and
+// draped under gravity until at rest, with the body's octree collider
+// (paper-notes §4.1). The result is the cloth and the measurements that say
+// how well it went (the `--report` of `toile drape`).
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "toile/collide/body_collider.hpp"
+#include "toile/drape/body.hpp"
+#include "toile/drape/placement.hpp"
+#include "toile/pattern/garment.hpp"
+#include "toile/sim/cloth_model.hpp"
+#include "toile/sim/cloth_solver.hpp"
+#include "toile/sim/fabric_properties.hpp"
+#include "toile/sim/sewing.hpp"
+
+namespace toile {
+
+/// Where the pipeline is, for a progress line.
+struct DrapeProgress {
+  std::string_view phase;  ///< "sewing" or "settling"
+  int step = 0;            ///< steps so far in this phase
+  double seam_gap = 0.0;   ///< m, largest seam gap (0 once merged)
+  double max_speed = 0.0;  ///< m/s, fastest particle
+};
+
+/// How far drape() goes: a designer checks the arrangement or the sewing
+/// before draping, as in commercial tools.
+enum class DrapeStage { kArranged, kSewn, kDraped };
+
+struct DrapeSettings {
+  double grid_cm = 2.0;  ///< particle spacing; the draping default of commercial tools
+  FabricProperties fabric = fabric_preset("cotton_shirting");
+  SolverSettings solver;
+  SewingSettings sewing;
+  BodyColliderSettings collider;
+  PlacementSettings placement;
+  double rest_speed = 0.02;   ///< m/s: at rest once every particle is slower
+  int min_settle_steps = 30;  ///< steps of settling before rest is checked
+  int max_settle_steps = 600;
+  DrapeStage stop_after = DrapeStage::kDraped;
+  std::function<void(const DrapeProgress&)> on_progress;  ///< called after every step
+};
+
+struct DrapeReport {
+  int particles = 0;  ///< of the merged cloth
+  int springs = 0;
+  int body_triangles = 0;
+  double seconds_total = 0.0, seconds_sewing = 0.0, seconds_settle = 0.0;
+  int sewing_steps = 0, settle_steps = 0;
+  bool sewn = false;     ///< every seam closed below the sewing tolerance
+  bool at_rest = false;  ///< the cloth came to rest before the cap
+  double seam_gap_max_mm = 0.0;  ///< largest seam gap when sewing stopped
+  int penetrating_particles = 0;  ///< inside the body after the run
+  double penetration_max_mm = 0.0;
+  double strain_max = 0.0, strain_p99 = 0.0;  ///< |l − l0| / l0 over structural springs
+  double max_speed = 0.0;                     ///< m/s at the end
+  std::int64_t collision_tests = 0;           ///< point–triangle tests, both phases
+  std::int64_t collision_queries = 0;         ///< particle queries of the octree
+  bool used_pattern_placement = false;
+  std::vector<std::string> notes;  ///< placement notes and warnings
+};
+
+struct DrapeResult {
+  /// At the stage the run stopped after: arranged (with its seam pairs),
+  /// sewn (seam pairs closed, not yet merged) or draped (merged, at rest).
+  ClothModel cloth;
+  DrapeReport report;
+};
+
+/// The cloth of `garment` as it starts on `body` (whose collider is
+/// `collider`), before sewing: pieces
+/// discretised at the settings' grid and placed, seam pairs, and constraint
+/// points held at their landmarks' body anchors. The report gets the
+/// placement's notes (and used_pattern_placement). Throws InputError as drape() does.
+ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
+                         const BodyCollider& collider, const DrapeSettings& settings,
+                         DrapeReport& report);
+
+/// Drapes `garment` on `body`. Throws InputError for a garment whose seams
+/// do not match (validate_garment), pieces that cannot be placed, or
+/// settings the solver refuses; sewing that does not close and a cloth that
+/// does not come to rest are not errors: the report says so.
+DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSettings& settings);
+
+}  // namespace toile

@@ -1,0 +1,102 @@
+#include "toile/drape/drape_output.hpp"
+
+#include <array>
+#include <map>
+#include <tuple>
+
+namespace toile {
+namespace {
+
+// Colours (linear RGB): a warm grey body, a deep teal garment, far apart in
+// hue and lightness so the garment reads against the body in any view.
+const Eigen::Vector4d kBodyColour(0.62, 0.55, 0.50, 1.0);
+const Eigen::Vector4d kGarmentColour(0.05, 0.22, 0.30, 1.0);
+
+NamedMesh in_file_axes(NamedMesh mesh, const Eigen::Matrix3d& to_file_axes) {
+  for (Eigen::Vector3d& p : mesh.mesh.positions) p = to_file_axes * p;
+  for (Eigen::Vector3d& n : mesh.mesh.normals) n = to_file_axes * n;
+  return mesh;
+}
+
+}  // namespace
+
+NamedMesh garment_mesh(const ClothModel& cloth) {
+  TriangleMesh welded;
+  welded.positions = cloth.positions;
+  for (const Triangle& t : cloth.triangles) welded.triangles.push_back(t.v);
+  const std::vector<Eigen::Vector3d> normals = vertex_normals(welded);
+
+  NamedMesh out;
+  out.name = "garment";
+  out.base_colour = kGarmentColour;
+  out.double_sided = true;
+  // One vertex per (particle, uv): a particle welded from two pieces has
+  // each piece's uv in that piece's triangles.
+  std::map<std::tuple<int, double, double>, int> vertex_of;
+  for (const Triangle& t : cloth.triangles) {
+    std::array<int, 3> corners{};
+    for (int k = 0; k < 3; ++k) {
+      const int particle = t.v[static_cast<std::size_t>(k)];
+      const Eigen::Vector2d& uv = t.uv_cm[static_cast<std::size_t>(k)];
+      const auto [it, added] =
+          vertex_of.try_emplace({particle, uv.x(), uv.y()}, out.mesh.vertex_count());
+      if (added) {
+        out.mesh.positions.push_back(cloth.positions[static_cast<std::size_t>(particle)]);
+        out.mesh.normals.push_back(normals[static_cast<std::size_t>(particle)]);
+        out.mesh.uvs.push_back(0.01 * uv);
+      }
+      corners[static_cast<std::size_t>(k)] = it->second;
+    }
+    out.mesh.triangles.push_back(corners);
+  }
+  return out;
+}
+
+NamedMesh body_mesh(const DrapeBody& body) {
+  NamedMesh out;
+  out.name = "body";
+  out.base_colour = kBodyColour;
+  out.mesh.positions = body.mesh.positions;
+  out.mesh.triangles = body.mesh.triangles;
+  out.mesh.normals = body.mesh.normals.empty() ? vertex_normals(body.mesh) : body.mesh.normals;
+  return out;
+}
+
+void write_drape_glb(const std::filesystem::path& file, const DrapeBody& body,
+                     const ClothModel& cloth) {
+  const std::array<NamedMesh, 2> meshes{body_mesh(body), garment_mesh(cloth)};
+  write_glb(file, meshes);
+}
+
+void write_drape_obj(const std::filesystem::path& file, const DrapeBody& body,
+                     const ClothModel& cloth) {
+  const std::array<NamedMesh, 2> meshes{in_file_axes(body_mesh(body), body.to_file_axes),
+                                        in_file_axes(garment_mesh(cloth), body.to_file_axes)};
+  write_obj(file, meshes);
+}
+
+nlohmann::json drape_report_json(const DrapeReport& r) {
+  return {{"particles", r.particles},
+          {"springs", r.springs},
+          {"body_triangles", r.body_triangles},
+          {"seconds_total", r.seconds_total},
+          {"seconds_sewing", r.seconds_sewing},
+          {"seconds_settle", r.seconds_settle},
+          {"steps", r.sewing_steps + r.settle_steps},
+          {"sewing_steps", r.sewing_steps},
+          {"settle_steps", r.settle_steps},
+          {"sewn", r.sewn},
+          {"at_rest", r.at_rest},
+          {"seam_gap_max_mm", r.seam_gap_max_mm},
+          {"penetrating_particles", r.penetrating_particles},
+          {"penetration_max_mm", r.penetration_max_mm},
+          {"strain_max", r.strain_max},
+          {"strain_p99", r.strain_p99},
+          {"max_speed_m_per_s", r.max_speed},
+          {"collision_tests", r.collision_tests},
+          {"collision_queries", r.collision_queries},
+          {"used_pattern_placement", r.used_pattern_placement},
+          {"notes", r.notes}};
+}
+
+}  // namespace toile

@@ -1,0 +1,39 @@
+#pragma once
+// What `toile drape` writes: the dressed body as glTF binary (body and
+// garment as separate meshes), as OBJ in the body file's own axes, and the
+// report as JSON (docs/formats/drape-report.md).
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "toile/drape/body.hpp"
+#include "toile/drape/drape.hpp"
+#include "toile/mesh/mesh_io.hpp"
+#include "toile/sim/cloth_model.hpp"
+
+namespace toile {
+
+/// The draped garment as a mesh: one vertex per particle and piece, so each
+/// piece keeps its own uv (m of fabric: the piece's point in cm / 100, v
+/// along the grain) and seams are uv seams; normals from the welded cloth,
+/// so shading runs smoothly across seams. Double-sided.
+NamedMesh garment_mesh(const ClothModel& cloth);
+
+/// The body as a mesh, with its vertex normals.
+NamedMesh body_mesh(const DrapeBody& body);
+
+/// Writes body and garment as glTF binary (simulation frame: metres, y up,
+/// as glTF wants). Atomic; OutputError on failure.
+void write_drape_glb(const std::filesystem::path& file, const DrapeBody& body,
+                     const ClothModel& cloth);
+
+/// Writes objects `body` and `garment` as OBJ, in metres, in the body
+/// file's own axes. Atomic; OutputError on failure.
+void write_drape_obj(const std::filesystem::path& file, const DrapeBody& body,
+                     const ClothModel& cloth);
+
+/// The report as JSON (docs/formats/drape-report.md).
+nlohmann::json drape_report_json(const DrapeReport& report);
+
+}  // namespace toile

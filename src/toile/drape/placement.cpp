@@ -1,0 +1,305 @@
+#include "toile/drape/placement.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include <Eigen/Geometry>
+
+#include "toile/error.hpp"
+
+namespace toile {
+namespace {
+
+constexpr double kCm = 0.01;  // m per cm
+
+struct PieceBox {
+  double x0, x1, y0, y1;  // cm, the outline's bounding box
+  double centre_x() const { return 0.5 * (x0 + x1); }
+};
+
+PieceBox box_of(const Piece& piece) {
+  PieceBox b{piece.outline[0].x(), piece.outline[0].x(), piece.outline[0].y(),
+             piece.outline[0].y()};
+  for (const Vec2& v : piece.outline) {
+    b.x0 = std::min(b.x0, v.x());
+    b.x1 = std::max(b.x1, v.x());
+    b.y0 = std::min(b.y0, v.y());
+    b.y1 = std::max(b.y1, v.y());
+  }
+  return b;
+}
+
+// Points of a piece to check against the body: its outline and a grid
+// inside it (even–odd rule), `spacing_cm` apart.
+std::vector<Vec2> probe_points(const Piece& piece, const PieceBox& box, double spacing_cm) {
+  std::vector<Vec2> points = piece.outline;
+  for (double y = box.y0 + 0.5 * spacing_cm; y < box.y1; y += spacing_cm) {
+    for (double x = box.x0 + 0.5 * spacing_cm; x < box.x1; x += spacing_cm) {
+      bool inside = false;
+      for (std::size_t i = 0, j = piece.outline.size() - 1; i < piece.outline.size(); j = i++) {
+        const Vec2& a = piece.outline[i];
+        const Vec2& b = piece.outline[j];
+        if ((a.y() > y) != (b.y() > y) && x < a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
+          inside = !inside;
+        }
+      }
+      if (inside) points.emplace_back(x, y);
+    }
+  }
+  return points;
+}
+
+// An arm landmark names its side: "shoulder_left", "elbow_right", …
+std::optional<std::string> arm_side(const std::string& landmark) {
+  for (const char* joint : {"shoulder_", "armpit_", "elbow_", "wrist_"}) {
+    if (landmark.starts_with(joint)) return landmark.substr(std::string(joint).size());
+  }
+  return std::nullopt;
+}
+
+// An ellipse x = a sin φ, z = b cos φ around the torso (φ = 0 at the front),
+// walked by arc length: the pieces wrap it without stretching.
+class WrapEllipse {
+ public:
+  WrapEllipse(double a, double b) : a_(a), b_(b) {
+    arc_[0] = 0.0;
+    for (std::size_t k = 1; k < kSamples; ++k) {
+      const double p0 = angle(k - 1), p1 = angle(k), mid = 0.5 * (p0 + p1);
+      arc_[k] = arc_[k - 1] + (p1 - p0) * std::hypot(a_ * std::cos(mid), b_ * std::sin(mid));
+    }
+  }
+  // The point (x, z) at arc length s (m) from the front centre, positive
+  // toward +x; beyond half the perimeter it carries on round.
+  Eigen::Vector2d at(double s) const {
+    const double half = arc_[kSamples - 1];
+    const double sign = s < 0 ? -1.0 : 1.0;
+    const double t = std::min(std::abs(s), half);
+    const std::size_t k = static_cast<std::size_t>(
+        std::lower_bound(arc_.begin(), arc_.end(), t) - arc_.begin());
+    double phi = std::numbers::pi;
+    if (k == 0) {
+      phi = 0.0;
+    } else if (k < kSamples) {
+      const double f = (t - arc_[k - 1]) / (arc_[k] - arc_[k - 1]);
+      phi = angle(k - 1) + f * (angle(k) - angle(k - 1));
+    }
+    return {sign * a_ * std::sin(phi), b_ * std::cos(phi)};
+  }
+
+ private:
+  static constexpr std::size_t kSamples = 1024;
+  static double angle(std::size_t k) {
+    return std::numbers::pi * static_cast<double>(k) / static_cast<double>(kSamples - 1);
+  }
+  double a_, b_;
+  std::array<double, kSamples> arc_{};
+};
+
+// The torso's half-width and half-depth (m) around (cx, cz) over the section
+// levels within [y0, y1] (m), or the nearest level when none is.
+Eigen::Vector2d torso_extent(const Landmarks& lm, double cx, double cz, double y0, double y1) {
+  struct Level {
+    double y, half_width, half_depth;
+  };
+  std::vector<Level> levels;
+  for (const char* name : {"bust", "waist", "hips"}) {
+    const std::string n = name;
+    const auto& left = lm.at(n + "_left");
+    const auto& right = lm.at(n + "_right");
+    const auto& front = lm.at(n + "_front");
+    const auto& back = lm.at(n + "_back");
+    levels.push_back({lm.at(n).y(), std::max(left.x() - cx, cx - right.x()),
+                      std::max(front.z() - cz, cz - back.z())});
+  }
+  Eigen::Vector2d extent = Eigen::Vector2d::Zero();
+  for (const Level& l : levels) {
+    if (l.y >= y0 && l.y <= y1) extent = extent.cwiseMax(Eigen::Vector2d(l.half_width, l.half_depth));
+  }
+  if (extent.isZero()) {
+    const Level& nearest = *std::min_element(levels.begin(), levels.end(), [&](auto& p, auto& q) {
+      return std::min(std::abs(p.y - y0), std::abs(p.y - y1)) <
+             std::min(std::abs(q.y - y0), std::abs(q.y - y1));
+    });
+    extent = {nearest.half_width, nearest.half_depth};
+  }
+  return extent;
+}
+
+// The rotation of GarmentCode's XYZ Euler angles (degrees): extrinsic x,
+// then y, then z, as scipy's from_euler("xyz"), which GarmentCode uses.
+Eigen::Matrix3d euler_xyz(const Vec3& deg) {
+  const Vec3 r = deg * (std::numbers::pi / 180.0);
+  return (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Vector3d pattern_position(const Piece& piece, const Vec2& p) {
+  const Vec3 rotation = piece.rotation_deg.value_or(Vec3::Zero());
+  return kCm * (euler_xyz(rotation) * Vec3(p.x(), p.y(), 0.0) + *piece.translation_cm);
+}
+
+// Keeps the pattern's own placement only when every piece has one and the
+// garment lands on the body: its centre inside the body's box.
+bool pattern_placement_fits(const Garment& garment, const DrapeBody& body,
+                            std::vector<std::string>& notes) {
+  Eigen::AlignedBox3d garment_box;
+  for (const Piece& piece : garment.pieces) {
+    if (!piece.translation_cm) return false;
+    for (const Vec2& v : piece.outline) garment_box.extend(pattern_position(piece, v));
+  }
+  const Eigen::AlignedBox3d body_box = mesh_bounds(body.mesh);
+  if (body_box.contains(garment_box.center())) return true;
+  notes.push_back("the pattern's own 3D placement is not on this body (its centre lies outside "
+                  "the body's box); arranged by the body's landmarks instead");
+  return false;
+}
+
+struct TorsoWrap {
+  Eigen::Vector2d centre;  // x, z (m)
+  std::shared_ptr<WrapEllipse> ellipse;
+  double facing;    // +1 front, −1 back
+  double dy;        // piece y (m) → world y
+  Vec3 offset;      // m
+  double centre_x;  // cm, the piece's middle, at the front or back centre
+
+  Eigen::Vector3d at(const Vec2& p) const {
+    // Seen from outside, a front piece's +x runs to the body's left (+x),
+    // a back piece's to the body's right.
+    const Eigen::Vector2d xz = ellipse->at(kCm * (p.x() - centre_x));
+    return Eigen::Vector3d(centre.x() + facing * xz.x(), kCm * p.y() + dy,
+                           centre.y() + facing * xz.y()) +
+           offset;
+  }
+};
+
+struct ArmWrap {
+  Eigen::Vector3d origin, along, up, side;  // the arm's axis frame (m)
+  double radius;                            // m
+  double top_y;                             // m: the piece's top, at the origin
+  double centre_x;                          // cm, the piece's middle, on top of the arm
+
+  // Round the arm from its top, the piece's outer side outward; its top (a
+  // sleeve cap) at the origin, its length down the arm.
+  Eigen::Vector3d at(const Vec2& p) const {
+    const double angle = kCm * (p.x() - centre_x) / radius;
+    return origin + (top_y - kCm * p.y()) * along +
+           radius * (std::cos(angle) * up + std::sin(angle) * side);
+  }
+};
+
+// The distance (m) a placed piece keeps from the body: the placed probe
+// points must all be at least this far outside.
+constexpr double kStartGap = 0.01;
+constexpr int kMaxGrowth = 20;  // tries, each 1 cm wider (torso) or further down the arm
+
+template <class Wrap>
+bool clears_body(const Wrap& wrap, const std::vector<Vec2>& probes, const BodyCollider& collider) {
+  for (const Vec2& p : probes) {
+    if (collider.signed_distance(wrap.at(p), kStartGap) < kStartGap) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
+                            const BodyCollider& collider, const PlacementSettings& settings) {
+  BodyPlacement result;
+  if (settings.mode == PlacementMode::kPattern &&
+      pattern_placement_fits(garment, body, result.notes)) {
+    result.uses_pattern_placement = true;
+    result.place = [](const Piece& piece, const Vec2& p) { return pattern_position(piece, p); };
+    return result;
+  }
+  const Landmarks& lm = body.landmarks;
+  const auto fail = [&](const Piece& piece, const std::string& why) {
+    throw InputError("garment '" + garment.name + "', piece '" + piece.name +
+                     "' cannot be placed on the body: " + why);
+  };
+
+  // The garment's height on the body from its constraint points: the mean
+  // of (landmark height − piece point height).
+  std::optional<double> garment_dy;
+  {
+    double sum = 0.0;
+    int count = 0;
+    for (const ConstraintPoint& c : garment.constraints) {
+      const Piece* piece = garment.find_piece(c.piece);
+      if (!piece || !piece->arrangement || arm_side(piece->arrangement->landmark)) continue;
+      if (!lm.points.contains(c.landmark)) continue;
+      sum += lm.at(c.landmark).y() - kCm * c.point_cm.y();
+      ++count;
+    }
+    if (count > 0) garment_dy = sum / count;
+  }
+
+  std::map<std::string, TorsoWrap> torso;
+  std::map<std::string, ArmWrap> arms;
+  for (const Piece& piece : garment.pieces) {
+    if (!piece.arrangement) {
+      fail(piece, "it has no arrangement (a landmark to start next to)");
+    }
+    const Arrangement& arr = *piece.arrangement;
+    if (!lm.points.contains(arr.landmark)) fail(piece, "the body has no landmark '" + arr.landmark + "'");
+    const PieceBox box = box_of(piece);
+    if (const auto side = arm_side(arr.landmark)) {
+      const Eigen::Vector3d shoulder = lm.at("shoulder_" + *side);
+      const Eigen::Vector3d elbow = lm.at("elbow_" + *side);
+      const Eigen::Vector3d wrist = lm.at("wrist_" + *side);
+      ArmWrap w;
+      w.along = (wrist - elbow).normalized();
+      w.origin = elbow + (shoulder - elbow).dot(w.along) * w.along;
+      // "Up" round the arm: the part of the vertical across the arm; the
+      // outward horizontal for an arm that hangs straight down.
+      Eigen::Vector3d reference = Eigen::Vector3d::UnitY();
+      if (std::abs(w.along.y()) > 0.95) {
+        reference = Eigen::Vector3d(*side == "left" ? 1.0 : -1.0, 0.0, 0.0);
+      }
+      w.up = (reference - reference.dot(w.along) * w.along).normalized();
+      w.side = w.up.cross(w.along);
+      w.radius = kCm * (arr.wrap_radius_cm > 0 ? arr.wrap_radius_cm : 8.0);
+      w.top_y = kCm * box.y1;
+      w.centre_x = box.centre_x();
+      const std::vector<Vec2> probes = probe_points(piece, box, 4.0);
+      int tries = 0;
+      for (; tries < kMaxGrowth && !clears_body(w, probes, collider); ++tries) {
+        w.origin += kCm * w.along;  // off the armpit, down the arm
+      }
+      if (tries == kMaxGrowth) fail(piece, "no tube round the arm clears the body");
+      arms.emplace(piece.name, w);
+      continue;
+    }
+    const Eigen::Vector3d& centre = lm.at(arr.landmark);
+    const double dy = garment_dy ? *garment_dy : centre.y() - kCm * 0.5 * (box.y0 + box.y1);
+    const Vec3 offset = kCm * arr.offset_cm;
+    const Eigen::Vector2d extent = torso_extent(lm, centre.x(), centre.z(),
+                                                kCm * box.y0 + dy + offset.y(),
+                                                kCm * box.y1 + dy + offset.y());
+    const std::vector<Vec2> probes = probe_points(piece, box, 4.0);
+    TorsoWrap w{{centre.x(), centre.z()}, nullptr, piece.side == PieceSide::kFront ? 1.0 : -1.0,
+                dy, offset, box.centre_x()};
+    int tries = 0;
+    for (; tries < kMaxGrowth; ++tries) {
+      const Eigen::Vector2d axes =
+          extent + Eigen::Vector2d::Constant(kCm * (settings.clearance_cm + tries));
+      w.ellipse = std::make_shared<WrapEllipse>(axes.x(), axes.y());
+      if (clears_body(w, probes, collider)) break;
+    }
+    if (tries == kMaxGrowth) fail(piece, "no wrap round the torso clears the body");
+    torso.emplace(piece.name, w);
+  }
+
+  result.place = [torso = std::move(torso), arms = std::move(arms)](
+                     const Piece& piece, const Vec2& p) -> Eigen::Vector3d {
+    if (const auto t = torso.find(piece.name); t != torso.end()) return t->second.at(p);
+    return arms.at(piece.name).at(p);
+  };
+  return result;
+}
+
+}  // namespace toile

@@ -1,0 +1,12 @@
+# drape/: the pipeline pattern + body + fabric → placed → sewn → draped, and
+# its outputs.
+add_library(toile_drape
+  drape/body.cpp
+  drape/drape.cpp
+  drape/drape_output.cpp
+  drape/placement.cpp
+)
+target_include_directories(toile_drape PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(toile_drape
+  PUBLIC toile_core toile_mesh toile_collide toile_avatar nlohmann_json::nlohmann_json
+  PRIVATE toile_warnings)

@@ -1,0 +1,60 @@
+// Issue 4's must-hold: every sample garment drapes on the built-in avatar and
+// on every real body with no particle inside the body, every seam closed
+// below 1 mm and the structural springs' 99th-percentile strain below 10%.
+// Slow (a dozen whole drapes): labelled `slow`, run by the dev build only.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "toile/avatar/avatar.hpp"
+#include "toile/drape/drape.hpp"
+#include "toile/pattern/sample_garments.hpp"
+
+namespace toile {
+namespace {
+
+const std::filesystem::path kBodies = std::filesystem::path(TOILE_SHARED_DATA) / "bodies";
+
+const DrapeBody& body(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<DrapeBody>> bodies;
+  auto& b = bodies[name];
+  if (!b) {
+    b = std::make_unique<DrapeBody>(name == "avatar" ? avatar_body(kDefaultAvatarSize)
+                                                     : load_body(kBodies / name));
+  }
+  return *b;
+}
+
+class DrapeMatrix : public testing::TestWithParam<std::tuple<std::string, std::string>> {};
+
+TEST_P(DrapeMatrix, ClosedOutsideAndUnstrained) {
+  const auto& [body_name, garment_name] = GetParam();
+  if (body_name != "avatar" && !std::filesystem::exists(kBodies / body_name)) {
+    GTEST_SKIP() << (kBodies / body_name) << " is absent (../shared/data is not beside the project)";
+  }
+  const DrapeResult r = drape(make_sample_garment(garment_name), body(body_name), {});
+  EXPECT_TRUE(r.report.sewn);
+  EXPECT_LT(r.report.seam_gap_max_mm, 1.0);
+  EXPECT_EQ(r.report.penetrating_particles, 0) << "deepest " << r.report.penetration_max_mm << " mm";
+  EXPECT_LT(r.report.strain_p99, 0.10);
+  EXPECT_TRUE(r.report.at_rest) << "max speed " << r.report.max_speed << " m/s";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SamplesOnBodies, DrapeMatrix,
+    testing::Combine(testing::Values("avatar", "makehuman_body.obj", "garmentcode_mean_female.obj"),
+                     testing::ValuesIn(sample_garment_names())),
+    [](const testing::TestParamInfo<DrapeMatrix::ParamType>& param) {
+      std::string name = std::get<0>(param.param) + "_" + std::get<1>(param.param);
+      for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      }
+      return name;
+    });
+
+}  // namespace
+}  // namespace toile

@@ -1,0 +1,154 @@
+// The draping pipeline end to end: placement, constraint anchors, sewing on
+// the body, settling, and what the report says.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "toile/avatar/avatar.hpp"
+#include "toile/collide/body_collider.hpp"
+#include "toile/drape/drape.hpp"
+#include "toile/error.hpp"
+#include "toile/pattern/sample_garments.hpp"
+#include "toile/sim/garment_cloth.hpp"
+
+namespace toile {
+namespace {
+
+using V = Eigen::Vector3d;
+
+const DrapeBody& avatar() {
+  static const DrapeBody body = avatar_body(kDefaultAvatarSize);
+  return body;
+}
+
+const BodyCollider& avatar_collider() {
+  static const BodyCollider collider(avatar().mesh);
+  return collider;
+}
+
+TEST(BodyAnchor, SitsOnTheNearestTriangleLiftedAlongItsNormal) {
+  TriangleMesh m;
+  m.positions = {V(0, 0, 0), V(1, 0, 0), V(0, 1, 0), V(5, 0, 0), V(6, 0, 0), V(5, 1, 0)};
+  m.triangles = {{0, 1, 2}, {3, 4, 5}};
+  const BodyAnchor a = anchor_near(m, V(0.25, 0.25, 0.4), 0.01);
+  EXPECT_EQ(a.triangle, 0);
+  EXPECT_NEAR((a.barycentric - V(0.5, 0.25, 0.25)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((anchor_position(m, a) - V(0.25, 0.25, 0.01)).norm(), 0.0, 1e-12);
+  // Off the second triangle's corner: the corner itself.
+  const BodyAnchor b = anchor_near(m, V(7, -1, 0), 0.0);
+  EXPECT_EQ(b.triangle, 1);
+  EXPECT_NEAR((anchor_position(m, b) - V(6, 0, 0)).norm(), 0.0, 1e-12);
+}
+
+// Every sample starts outside the avatar: front pieces in front of it and
+// back pieces behind (on average: a wide hem wraps round the sides), sleeves
+// beside the arms.
+TEST(Placement, SamplesStartOutsideTheAvatar) {
+  const BodyCollider& collider = avatar_collider();
+  for (const std::string& name : sample_garment_names()) {
+    const Garment g = make_sample_garment(name);
+    const BodyPlacement placement = place_on_body(g, avatar(), avatar_collider());
+    EXPECT_FALSE(placement.uses_pattern_placement);
+    const ClothModel cloth = garment_cloth(g, 2.0, placement.place);
+    std::vector<V> sum(g.pieces.size(), V::Zero());
+    std::vector<int> count(g.pieces.size(), 0);
+    for (int i = 0; i < cloth.particle_count(); ++i) {
+      const V& p = cloth.positions[static_cast<std::size_t>(i)];
+      EXPECT_GT(collider.signed_distance(p, 0.01), 0.0) << name << " particle " << i;
+      const auto k = static_cast<std::size_t>(cloth.piece[static_cast<std::size_t>(i)]);
+      sum[k] += p;
+      ++count[k];
+    }
+    for (std::size_t k = 0; k < g.pieces.size(); ++k) {
+      const Piece& piece = g.pieces[k];
+      const V mean = sum[k] / count[k];
+      const std::string& landmark = piece.arrangement->landmark;
+      if (landmark.starts_with("shoulder_")) {
+        const double side = landmark.ends_with("left") ? 1.0 : -1.0;
+        EXPECT_GT(side * mean.x(), 0.15) << name << " " << piece.name;
+      } else {
+        const double z_centre = avatar().landmarks.at(landmark).z();
+        EXPECT_EQ(mean.z() > z_centre, piece.side == PieceSide::kFront) << name << " " << piece.name;
+      }
+    }
+  }
+}
+
+TEST(Placement, ConstraintPointsStartAtTheirLandmarksHeight) {
+  const Garment g = make_sample_garment("straight_skirt");
+  const BodyPlacement placement = place_on_body(g, avatar(), avatar_collider());
+  for (const ConstraintPoint& c : g.constraints) {
+    const Piece& piece = *g.find_piece(c.piece);
+    const V p = placement.place(piece, c.point_cm);
+    EXPECT_NEAR(p.y(), avatar().landmarks.at(c.landmark).y(), 0.03) << c.landmark;
+  }
+}
+
+TEST(Placement, RefusesPiecesItCannotPlace) {
+  Garment g = make_sample_garment("straight_skirt");
+  g.pieces[1].arrangement.reset();
+  EXPECT_THROW(place_on_body(g, avatar(), avatar_collider()), InputError);
+  g = make_sample_garment("straight_skirt");
+  g.pieces[0].arrangement->landmark = "tail";
+  try {
+    place_on_body(g, avatar(), avatar_collider());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tail"), std::string::npos);
+  }
+}
+
+TEST(Placement, KeepsThePatternsOwnPlacementOnlyWhenItLandsOnTheBody) {
+  Garment g = make_sample_garment("straight_skirt");
+  // Both pieces hung flat, 40 cm apart, at the hips' height in front of
+  // and behind the body, as a GarmentCode pattern would place them.
+  const double hips_cm = 100 * avatar().landmarks.at("hips").y();
+  g.pieces[0].translation_cm = Vec3(-25, hips_cm - 40, 20);
+  g.pieces[1].translation_cm = Vec3(25, hips_cm - 40, -20);
+  g.pieces[1].rotation_deg = Vec3(0, 180, 0);
+  const BodyPlacement kept = place_on_body(g, avatar(), avatar_collider());
+  EXPECT_TRUE(kept.uses_pattern_placement);
+  const V back_corner = kept.place(g.pieces[1], Vec2(10, 0));
+  EXPECT_NEAR((back_corner - V(0.15, 0.01 * (hips_cm - 40), -0.2)).norm(), 0.0, 1e-12);
+  PlacementSettings settings;
+  settings.mode = PlacementMode::kAuto;
+  EXPECT_FALSE(place_on_body(g, avatar(), avatar_collider(), settings).uses_pattern_placement);
+  g.pieces[0].translation_cm = Vec3(500, 0, 0);  // 5 m away: another frame
+  g.pieces[1].translation_cm = Vec3(500, 0, 0);
+  const BodyPlacement moved = place_on_body(g, avatar(), avatar_collider());
+  EXPECT_FALSE(moved.uses_pattern_placement);
+  EXPECT_FALSE(moved.notes.empty());
+}
+
+TEST(Drape, RefusesSeamsThatDoNotMatch) {
+  Garment g = make_sample_garment("straight_skirt");
+  g.seams[0].b.span = {0, 1};  // the back's hem against the front's side
+  EXPECT_THROW(drape(g, avatar(), {}), InputError);
+}
+
+// A quick whole run (coarse grid) that the sanitizer builds also run.
+TEST(Drape, StraightSkirtSewsAndRestsOnTheAvatar) {
+  DrapeSettings settings;
+  settings.grid_cm = 3.0;
+  const DrapeResult r = drape(make_sample_garment("straight_skirt"), avatar(), settings);
+  EXPECT_TRUE(r.report.sewn);
+  EXPECT_LT(r.report.seam_gap_max_mm, 1.0);
+  EXPECT_EQ(r.report.penetrating_particles, 0);
+  EXPECT_LT(r.report.strain_p99, 0.10);
+  EXPECT_GT(r.report.collision_tests, 0);
+  EXPECT_EQ(r.report.particles, r.cloth.particle_count());
+  EXPECT_TRUE(r.cloth.seams.empty());
+  // It hangs from the waist: its top near the waist, its hem well below.
+  double top = -1e9, bottom = 1e9;
+  for (const V& p : r.cloth.positions) {
+    top = std::max(top, p.y());
+    bottom = std::min(bottom, p.y());
+  }
+  EXPECT_NEAR(top, avatar().landmarks.at("waist").y(), 0.05);
+  EXPECT_LT(bottom, avatar().landmarks.at("hips").y() - 0.3);
+}
+
+}  // namespace
+}  // namespace toile
