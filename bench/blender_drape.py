@@ -3,11 +3,13 @@
 Run headless, after peer_export has written OUT_DIR:
 
     blender -b --factory-startup --python-exit-code 1 -t 2 \
-        --python bench/blender_drape.py -- OUT_DIR [--max-frames N]
+        --python bench/blender_drape.py -- OUT_DIR [--max-frames N] [--seam-stiffness N_PER_M]
 
-Reads OUT_DIR/body.obj, OUT_DIR/garment.obj (the placed, unsewn garment; each
+--max-frames caps the frames (default: Toile's settle cap); --seam-stiffness
+sets the sewing springs' constant (N/m; default: the fabric's stretch
+stiffness). Reads OUT_DIR/body.obj, OUT_DIR/garment.obj (the placed, unsewn garment; each
 `l a b` line is a seam pair) and OUT_DIR/setup.json (docs/benchmarks.md,
-"Blender cloth (peer)"), drapes the garment on the body with Blender's cloth
+"Blender cloth (peer)"; docs/formats/peer-benchmark.md), drapes the garment on the body with Blender's cloth
 (sewing springs, pinned constraint points, the body as a collision object)
 until it is at rest by Toile's rule, and writes OUT_DIR/blender.json and
 OUT_DIR/blender_garment.obj (the draped garment, Toile's frame).
@@ -43,7 +45,8 @@ SEWING_SPEED = 0.6  # m/s at which open seams close (1 mm per 1/600 s substep)
 def parse_args():
     argv = sys.argv[sys.argv.index("--") + 1 :] if "--" in sys.argv else []
     if not argv:
-        raise SystemExit("usage: blender -b --python blender_drape.py -- OUT_DIR [--max-frames N]")
+        raise SystemExit("usage: blender -b --python blender_drape.py -- OUT_DIR "
+                         "[--max-frames N] [--seam-stiffness N_PER_M]")
     out_dir, max_frames, seam_stiffness = argv[0], None, None
     rest = argv[1:]
     while rest:
