@@ -1,5 +1,7 @@
-// `toile demo`: the main job on built-in defaults. Draws the sample photo,
-// maps each procedural fabric onto its dress and writes everything to a folder.
+// `toile demo`: the main jobs on built-in defaults. Draws the sample photo
+// and maps each procedural fabric onto its dress; then drapes the built-in
+// dress on the built-in avatar (glTF, renders, report). Everything goes to
+// one folder.
 
 #include <chrono>
 #include <cstdio>
@@ -42,7 +44,12 @@ int run_demo(const std::string& out_dir) {
     save_image(out, result);
     std::printf("wrote %s (%s, mapped in %.1f ms)\n", out.c_str(), name.c_str(), ms);
   }
-  return 0;
+
+  DrapeJob drape;
+  drape.glb = (dir / "drape.glb").string();
+  drape.renders = (dir / "drape").string();
+  drape.report = (dir / "drape-report.json").string();
+  return run_drape(drape);
 }
 
 }  // namespace
@@ -50,7 +57,9 @@ int run_demo(const std::string& out_dir) {
 Runner add_demo_command(CLI::App& app) {
   auto out = std::make_shared<std::string>("out/demo");
   CLI::App* cmd = app.add_subcommand(
-      "demo", "Map the built-in fabrics onto the built-in sample photo (writes PNGs)");
+      "demo",
+      "Map the built-in fabrics onto the built-in sample photo, and drape the built-in dress on "
+      "the built-in avatar");
   cmd->add_option("-o,--output", *out, "Output folder")->capture_default_str();
   return [out] { return run_demo(*out); };
 }

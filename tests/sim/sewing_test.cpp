@@ -199,5 +199,29 @@ TEST(Merge, ChainedPairsWeldIntoOneParticle) {
   EXPECT_TRUE(merged.model.positions[merged.new_index[3]].isApprox(mean));
 }
 
+// A seam pair within the capture distance is closed by the end of the step,
+// however weak its spring; one outside it is left to its spring.
+TEST(SeamCapture, HoldsNearPairsClosed) {
+  for (const double capture : {0.01, 0.001}) {
+    ClothModel model = two_rectangles(9, 0.005);  // 5 mm apart, as if nearly sewn
+    SolverSettings settings;
+    settings.seam_capture = capture;
+    settings.gravity = Eigen::Vector3d::Zero();
+    settings.seam_stiffness = 1e-4;  // N/m: all but no pull
+    ClothModel with_seams = model;
+    for (const SeamPair& s : model.seams) {
+      with_seams.springs.push_back(make_spring(model, s.a, s.b, SpringKind::kSeam));
+    }
+    ClothSolver solver(with_seams, fabric_preset("cotton_shirting"), settings);
+    solver.step(kUnloadPhase);
+    const double gap = max_seam_gap(solver.state().positions, model.seams);
+    if (capture > 0.005) {
+      EXPECT_LT(gap, 1e-12);
+    } else {
+      EXPECT_GT(gap, 0.004);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace toile

@@ -167,8 +167,10 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   // shoulder, under an arm), and friction would hold them where they touch.
   FabricProperties sewing_fabric = settings.fabric;
   sewing_fabric.friction = 0.0;
+  SolverSettings sewing_solver = settings.solver;
+  sewing_solver.seam_capture = settings.seam_capture;
   const Collider* colliders[] = {&collider};
-  const SewingReport sewn = sew(model, sewing_fabric, settings.solver, sewing, colliders);
+  const SewingReport sewn = sew(model, sewing_fabric, sewing_solver, sewing, colliders);
   throw_if_unstable(sewn.stop, "sewing");
   report.sewn = sewn.sewn;
   report.sewing_steps = sewn.steps;
@@ -180,7 +182,9 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   // Merging, then draping until at rest.
   const Clock::time_point settle_start = Clock::now();
   MergedCloth merged = merge_sewn_pieces(model);
-  ClothSolver solver(merged.model, settings.fabric, settings.solver);
+  SolverSettings settle_settings = settings.solver;
+  settle_settings.drag = settings.settle_drag;
+  ClothSolver solver(merged.model, settings.fabric, settle_settings);
   solver.add_collider(collider);
   for (int step = 1; step <= settings.max_settle_steps; ++step) {
     throw_if_unstable(solver.step(kLoadPhase), "settling");

@@ -40,8 +40,17 @@ struct DrapeSettings {
   FabricProperties fabric = fabric_preset("cotton_shirting");
   SolverSettings solver;
   SewingSettings sewing;
+  /// m: while sewing, seam pairs closer than this are held closed
+  /// (SolverSettings::seam_capture). On a body, cloth pressed against it
+  /// can hold the last centimetres of a seam open against its springs (a
+  /// neckline corner over the shoulder); a sewn seam does not stay open.
+  double seam_capture = 0.03;
   BodyColliderSettings collider;
   PlacementSettings placement;
+  /// Air drag while settling (1/s), replacing the solver settings' drag: it
+  /// damps the last swings so the cloth comes to rest sooner; the shape at
+  /// rest does not depend on it.
+  double settle_drag = 3.0;
   double rest_speed = 0.02;   ///< m/s: at rest once every particle is slower
   int min_settle_steps = 30;  ///< steps of settling before rest is checked
   int max_settle_steps = 600;

@@ -47,6 +47,8 @@ void validate_settings(const SolverSettings& s) {
   require(s.length_correction_iterations >= 1, "length correction needs at least 1 iteration");
   require(std::isfinite(s.seam_stiffness) && s.seam_stiffness > 0.0,
           "seam stiffness must be positive (N/m)");
+  require(std::isfinite(s.seam_capture) && s.seam_capture >= 0.0,
+          "seam capture distance must be ≥ 0 (m)");
   require(std::isfinite(s.max_speed) && s.max_speed > 0.0, "max speed must be positive (m/s)");
 }
 
@@ -82,6 +84,7 @@ ClothSolver::ClothSolver(const ClothModel& model, const FabricProperties& fabric
   std::vector<Spring> active;
   for (const Spring& s : model.springs) {
     if (spring_stiffness(s, fabric, settings.seam_stiffness) > 0.0) active.push_back(s);
+    if (s.kind == SpringKind::kSeam) seams_.push_back({s.a, s.b});
   }
   const std::vector<int> colors = color_springs(active, model.particle_count());
   const int color_count = colors.empty() ? 0 : *std::max_element(colors.begin(), colors.end()) + 1;
@@ -133,6 +136,7 @@ StepReport ClothSolver::step(const StepMode& mode) {
     if (mode.hold_constraints) hold_constraint_points();
     if (xpbd) project_springs(h);
     if (mode.length_correction) correct_lengths();
+    close_captured_seams();
     collide();
     update_velocities(h);
   }
@@ -210,6 +214,17 @@ void ClothSolver::correct_lengths() {
       }
     });
     if (!moved.load()) return;
+  }
+}
+
+void ClothSolver::close_captured_seams() {
+  const double capture2 = settings_.seam_capture * settings_.seam_capture;
+  auto& x = state_.positions;
+  for (const SeamLink& s : seams_) {  // in order: pairs sharing a particle (corners) chain
+    const double wa = weights_[s.a], wb = weights_[s.b];
+    if (wa + wb == 0.0 || (x[s.b] - x[s.a]).squaredNorm() >= capture2) continue;
+    const Eigen::Vector3d middle = (wa * x[s.b] + wb * x[s.a]) / (wa + wb);
+    x[s.a] = x[s.b] = middle;
   }
 }
 

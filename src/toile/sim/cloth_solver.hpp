@@ -37,6 +37,12 @@ struct SolverSettings {
   double stretch_limit = 0.10;  ///< Provot's critical deformation rate τc
   int length_correction_iterations = 100;  ///< cap on Provot's passes per substep
   double seam_stiffness = 50.0;            ///< N/m of each seam spring
+  /// m: a seam pair closer than this is held closed, as a sewn seam does
+  /// not stretch: after the length correction of each substep its two
+  /// particles go to their mass-weighted middle. The seam springs pull the
+  /// pairs this close; the cloth around them then gives, not the seam.
+  /// 0: seams are springs only, as in the paper.
+  double seam_capture = 0.0;
   double max_speed = 50.0;                 ///< m/s; a faster or non-finite particle stops the run
 };
 
@@ -124,12 +130,16 @@ class ClothSolver {
     double alpha_tilde;  // XPBD: compliance / h² = 1 / (stiffness · h²) (1/kg)
     bool limited;        // structural or shear: subject to Provot's correction
   };
+  struct SeamLink {
+    int a, b;
+  };
 
   void accumulate_spring_forces();
   void predict(double h, const StepMode& mode);
   void hold_constraint_points();
   void project_springs(double h);
   void correct_lengths();
+  void close_captured_seams();
   void collide();
   void update_velocities(double h);
   StepReport check_state() const;
@@ -143,6 +153,7 @@ class ClothSolver {
   std::vector<SolverSpring> springs_;  // sorted by colour
   std::vector<std::size_t>
       color_begin_;  // springs_ of colour c: [color_begin_[c], color_begin_[c + 1])
+  std::vector<SeamLink> seams_;  // the seam springs' particles
   std::vector<ConstraintTarget> constraints_;
   std::vector<const Collider*> colliders_;
   ClothState state_, last_good_;
