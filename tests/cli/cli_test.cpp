@@ -4,7 +4,9 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -194,6 +196,73 @@ TEST(Cli, DemoWritesThePhotoTheDocumentAndMappedImages) {
   const Outcome doc =
       run("map " + (dir.path() / "sample.xml").string() + " -o " + (dir.path() / "x.png").string());
   EXPECT_EQ(doc.code, 0) << doc.output;
+  // And the dress draped on the avatar.
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "drape.glb"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "drape" / "three_quarter.png"));
+  const auto report = nlohmann::json::parse(std::ifstream(dir.path() / "drape-report.json"));
+  EXPECT_TRUE(report["sewn"].get<bool>());
+  EXPECT_EQ(report["penetrating_particles"].get<int>(), 0);
+}
+
+std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A coarse skirt on the avatar, every output asked for.
+TEST(Cli, DrapeWritesGltfObjRendersAndTheReport) {
+  const test::TempDir dir;
+  const auto d = [&](const char* name) { return (dir.path() / name).string(); };
+  const Outcome r = run("drape --garment straight_skirt --grid 4 -q -o " + d("out.glb") +
+                        " --obj " + d("out.obj") + " --renders " + d("views") +
+                        " --render-size 64 --report " + d("report.json"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string glb = slurp(dir.path() / "out.glb");
+  ASSERT_GT(glb.size(), 20u);
+  EXPECT_EQ(glb.substr(0, 4), "glTF");
+  EXPECT_NE(glb.find("\"body\""), std::string::npos);
+  EXPECT_NE(glb.find("\"garment\""), std::string::npos);
+  const std::string obj = slurp(dir.path() / "out.obj");
+  EXPECT_NE(obj.find("o body\n"), std::string::npos);
+  EXPECT_NE(obj.find("o garment\n"), std::string::npos);
+  for (const char* view : {"front", "back", "left", "right", "three_quarter"}) {
+    const cv::Mat image = load_image(dir.path() / "views" / (std::string(view) + ".png"));
+    EXPECT_EQ(image.cols, 64);
+    EXPECT_EQ(image.rows, 64);
+  }
+  const auto report = nlohmann::json::parse(slurp(dir.path() / "report.json"));
+  for (const char* key : {"particles", "springs", "body_triangles", "seconds_total",
+                          "seconds_sewing", "seconds_settle", "steps", "seam_gap_max_mm",
+                          "penetrating_particles", "penetration_max_mm", "strain_max",
+                          "strain_p99", "collision_tests"}) {
+    EXPECT_TRUE(report.contains(key)) << key;
+  }
+  EXPECT_TRUE(report["sewn"].get<bool>());
+  EXPECT_LT(report["seam_gap_max_mm"].get<double>(), 1.0);
+  EXPECT_GT(report["collision_tests"].get<long long>(), 0);
+}
+
+TEST(Cli, DrapeRefusesBadBodiesAndPatternsAndWritesNothing) {
+  const test::TempDir dir;
+  const std::string out = (dir.path() / "out.glb").string();
+  std::ofstream(dir.path() / "junk.obj") << "v 1 2\nthis is not a mesh\n";
+  const Outcome junk = run("drape --body " + (dir.path() / "junk.obj").string() + " -o " + out);
+  EXPECT_EQ(junk.code, 1) << junk.output;
+  EXPECT_NE(junk.output.find("junk.obj"), std::string::npos) << junk.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  // A skirt whose first seam sews the back's hem to the front's side.
+  auto pattern = nlohmann::json::parse(slurp(std::string(TOILE_SOURCE_DIR) +
+                                             "/data/garments/straight_skirt.json"));
+  pattern["garments"][0]["seams"][0]["b"]["from"] = 0;
+  pattern["garments"][0]["seams"][0]["b"]["to"] = 1;
+  std::ofstream(dir.path() / "bad.json") << pattern.dump();
+  const Outcome bad = run("drape --pattern " + (dir.path() / "bad.json").string() + " -o " + out);
+  EXPECT_EQ(bad.code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("front.right_side-back.left_side"), std::string::npos) << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(run("drape --avatar women-99 -o " + out).code, 1);
+  EXPECT_EQ(run("drape --body a.obj --avatar women-38").code, 2);
 }
 
 }  // namespace

@@ -50,7 +50,7 @@ struct DrapeSettings {
   /// Air drag while settling (1/s), replacing the solver settings' drag: it
   /// damps the last swings so the cloth comes to rest sooner; the shape at
   /// rest does not depend on it.
-  double settle_drag = 3.0;
+  double settle_drag = 10.0;
   double rest_speed = 0.02;   ///< m/s: at rest once every particle is slower
   int min_settle_steps = 30;  ///< steps of settling before rest is checked
   int max_settle_steps = 600;
