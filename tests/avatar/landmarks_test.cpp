@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -33,12 +34,74 @@ std::map<std::string, double> read_yaml_numbers(const std::string& path) {
   return numbers;
 }
 
+// Whether q is inside the closed mesh: the parity of a ray's crossings
+// (Möller & Trumbore 1997), the ray skewed off the axes so that it meets no
+// edge of these meshes exactly.
+bool inside(const TriangleMesh& m, const Eigen::Vector3d& q) {
+  const Eigen::Vector3d d = Eigen::Vector3d(1, 0.0131, 0.0071).normalized();
+  int crossings = 0;
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d& a = m.positions[static_cast<size_t>(t[0])];
+    const Eigen::Vector3d e1 = m.positions[static_cast<size_t>(t[1])] - a;
+    const Eigen::Vector3d e2 = m.positions[static_cast<size_t>(t[2])] - a;
+    const Eigen::Vector3d p = d.cross(e2);
+    const double det = e1.dot(p);
+    if (std::abs(det) < 1e-15) continue;
+    const Eigen::Vector3d s = q - a;
+    const double u = s.dot(p) / det;
+    if (u < 0 || u > 1) continue;
+    const Eigen::Vector3d r = s.cross(e1);
+    const double v = d.dot(r) / det;
+    if (v < 0 || u + v > 1) continue;
+    if (e2.dot(r) / det > 0) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
+// Elbows and wrists of an A-pose body lie in its arms, on the arm's axis:
+// inside the mesh, well outside the armpit (not on the torso or a thigh), the
+// forearm's axis elbow → wrist inside the arm (the sleeve's tube is built
+// round it), the elbow about halfway from shoulder to wrist, the wrist above
+// the crotch (a hanging hand's wrist by a thigh would be below), and the two
+// sides mirrored.
+void expect_elbows_and_wrists_on_the_arms(const TriangleMesh& body, const Landmarks& l) {
+  const double centre = l.at("waist").x();
+  for (const std::string side : {"_left", "_right"}) {
+    const Eigen::Vector3d shoulder = l.at("shoulder" + side), elbow = l.at("elbow" + side),
+                          wrist = l.at("wrist" + side);
+    const double armpit_out = std::abs(l.at("armpit" + side).x() - centre);
+    EXPECT_GT(std::abs(elbow.x() - centre), armpit_out + 0.08) << side;
+    EXPECT_GT(std::abs(wrist.x() - centre), std::abs(elbow.x() - centre) + 0.05) << side;
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0})
+      EXPECT_TRUE(inside(body, elbow + t * (wrist - elbow))) << side << " elbow→wrist at " << t;
+    const double along =
+        (elbow - shoulder).dot(wrist - shoulder) / (wrist - shoulder).squaredNorm();
+    EXPECT_GT(along, 0.40) << side;
+    EXPECT_LT(along, 0.60) << side;
+    EXPECT_GT(wrist.y(), l.at("crotch").y() + 0.05) << side;
+  }
+  for (const std::string part : {"elbow", "wrist"}) {
+    const Eigen::Vector3d left = l.at(part + "_left"), right = l.at(part + "_right");
+    EXPECT_NEAR(left.x() - centre, centre - right.x(), 0.03) << part;
+    EXPECT_NEAR(left.y(), right.y(), 0.03) << part;
+    EXPECT_NEAR(left.z(), right.z(), 0.03) << part;
+  }
+}
+
+TEST(FindLandmarks, TheAvatarsElbowsAndWristsAreOnItsArms) {
+  const TriangleMesh body = make_avatar(avatar_size(kDefaultAvatarSize).measurements);
+  const Landmarks l = find_landmarks(body);
+  testing::expect_anatomical_order(l);
+  expect_elbows_and_wrists_on_the_arms(body, l);
+}
+
 TEST(FindLandmarks, GarmentCodeMeanFemaleMatchesItsMeasurements) {
   const std::string obj = kBodies + "garmentcode_mean_female.obj";
   if (!std::filesystem::exists(obj)) GTEST_SKIP() << obj << " is absent";
   const TriangleMesh body = testing::read_obj(obj, 1.0);
   const Landmarks l = find_landmarks(body);
   testing::expect_anatomical_order(l);
+  expect_elbows_and_wrists_on_the_arms(body, l);
   // GarmentCode measures the same mesh with tape-like (convex) horizontal
   // paths; the levels are chosen a little differently (its hip line is a
   // fixed distance below the waist, ours the seat's fullest level), so 2%.
@@ -59,6 +122,9 @@ TEST(FindLandmarks, MakeHumanInDecimetresWithTheOriginAtTheHips) {
   const TriangleMesh body = testing::read_obj(obj, 0.1);
   const Landmarks l = find_landmarks(body);
   testing::expect_anatomical_order(l);
+  // Its forearms bend forward from the elbow (hands before the thighs); the
+  // elbows and wrists must follow the arm, not a straight line to the hand.
+  expect_elbows_and_wrists_on_the_arms(body, l);
   // No measurement file: plausible adult girths (cm), bust and hips over waist.
   EXPECT_GT(l.girths_cm.at("bust"), 70);
   EXPECT_LT(l.girths_cm.at("bust"), 110);

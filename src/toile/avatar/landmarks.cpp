@@ -240,6 +240,42 @@ Vector3d contour_point_towards(const Contour& c, const Vector2d& from, const Vec
   return origin + hit.x() * u + hit.y() * v;
 }
 
+// For each vertex, the vertices sharing an edge with it.
+std::vector<std::vector<int>> vertex_neighbours(const TriangleMesh& mesh) {
+  std::vector<std::vector<int>> neighbours(mesh.positions.size());
+  for (const auto& t : mesh.triangles)
+    for (size_t c = 0; c < 3; ++c) {
+      neighbours[static_cast<size_t>(t[c])].push_back(t[(c + 1) % 3]);
+      neighbours[static_cast<size_t>(t[(c + 1) % 3])].push_back(t[c]);
+    }
+  return neighbours;
+}
+
+// The vertices satisfying `keep` that are connected through such vertices
+// (along mesh edges) to the one of them nearest `seed`; none if none does.
+template <class Keep>
+std::vector<int> connected_part(const TriangleMesh& mesh,
+                                const std::vector<std::vector<int>>& neighbours,
+                                const Vector3d& seed, Keep&& keep) {
+  int start = -1;
+  for (size_t i = 0; i < mesh.positions.size(); ++i)
+    if (keep(static_cast<int>(i)) &&
+        (start < 0 || (mesh.positions[i] - seed).squaredNorm() <
+                          (mesh.positions[static_cast<size_t>(start)] - seed).squaredNorm()))
+      start = static_cast<int>(i);
+  if (start < 0) return {};
+  std::vector<char> reached(mesh.positions.size(), 0);
+  std::vector<int> part{start};
+  reached[static_cast<size_t>(start)] = 1;
+  for (size_t next = 0; next < part.size(); ++next)
+    for (int n : neighbours[static_cast<size_t>(part[next])])
+      if (!reached[static_cast<size_t>(n)] && keep(n)) {
+        reached[static_cast<size_t>(n)] = 1;
+        part.push_back(n);
+      }
+  return part;
+}
+
 class BodySections {
  public:
   explicit BodySections(const TriangleMesh& body) : slicer_(body) {
@@ -391,6 +427,9 @@ Landmarks find_landmarks(const TriangleMesh& body) {
   // Armpits: the torso's reach to a side jumps where the arm joins it.
   std::array<int, 2> armpit_k{};
   std::array<double, 2> armpit_y{};
+  // The arm just below its armpit: a point on its outside and its section's centroid.
+  std::array<std::optional<Vector3d>, 2> arm_seed{};
+  std::array<Vector3d, 2> arm_start{};
   constexpr double kJump = 0.02;  // m per level; a torso's side never moves this fast
   for (int s = 0; s < 2; ++s) {
     const int side = s == 0 ? 1 : -1;
@@ -411,18 +450,31 @@ Landmarks find_landmarks(const TriangleMesh& body) {
     });
     // The junction's lowest point: halfway across the gap between the torso
     // and the arm's contour just below.
+    // That contour is the arm's, just below its junction: its outermost
+    // point seeds the arm (see the arms below).
     Vector2d point = below_point;
     double best_gap = std::numeric_limits<double>::max();
+    std::optional<Vector2d> arm_outside;
     for (const Contour& c : sections.at(level_y(found - 1))) {
       if (side * (c.centroid.x() - cx) <= below) continue;
+      bool nearest = false;
       for (const Vector2d& p : c.points) {
         const double gap = (p - below_point).norm();
-        if (gap < best_gap) best_gap = gap, point = 0.5 * (p + below_point);
+        if (gap < best_gap) best_gap = gap, point = 0.5 * (p + below_point), nearest = true;
+      }
+      if (nearest) {
+        arm_start[static_cast<size_t>(s)] = c.centroid3;
+        arm_outside = c.points.front();
+        for (const Vector2d& p : c.points)
+          if (side * p.x() > side * arm_outside->x()) arm_outside = p;
       }
     }
     result.points[side > 0 ? "armpit_left" : "armpit_right"] = Vector3d(point.x(), y, point.y());
     armpit_k[static_cast<size_t>(s)] = found;
     armpit_y[static_cast<size_t>(s)] = y;
+    if (arm_outside)
+      arm_seed[static_cast<size_t>(s)] =
+          Vector3d(arm_outside->x(), level_y(found - 1), arm_outside->y());
   }
   const int armpit_low_k = std::min(armpit_k[0], armpit_k[1]);
   const int armpit_high_k = std::max(armpit_k[0], armpit_k[1]);
@@ -573,59 +625,127 @@ Landmarks find_landmarks(const TriangleMesh& body) {
     thinnest(0.035, 0.12, 0.07, "ankle");
   }
 
-  // Arms: the axis from the shoulder joint (below and inside the shoulder
-  // point) to the hand's tip (the arm's point farthest from it); sections
-  // across that axis.
-  // Only hands reach out beyond the hips above the knees.
-  const double hips_reach =
-      std::max(sections.reach(torso_at(hips_k), 1), sections.reach(torso_at(hips_k), -1));
+  // Arms: from the shoulder joint (below and inside the shoulder point)
+  // toward the hand's tip (the arm's vertex farthest from it), the arm's
+  // centre line through its sections (below). The arm's vertices: those connected to the arm's
+  // section just below the armpit without rising to that level (where arm
+  // and torso part, so only the arm; a hand touching the body is no A-pose).
+  // A T-pose arm barely dips below its armpit: then those connected to the
+  // outermost vertex without coming nearer the centre than the armpit.
+  const std::vector<std::vector<int>> neighbours = vertex_neighbours(body);
   for (int side : {1, -1}) {
     const std::string suffix = side > 0 ? "_left" : "_right";
+    const size_t s = side > 0 ? 0 : 1;
     const Vector3d shoulder = result.points["shoulder" + suffix];
     const Vector3d joint = shoulder - Vector3d(side * 0.015 * H, 0.025 * H, 0);
-    Vector3d tip = joint;
-    for (const Vector3d& p : body.positions)
-      if (side * (p.x() - cx) > hips_reach + 0.02 && p.y() > y0 + 0.3 * H && p.y() < armpit_low_y &&
-          (p - joint).norm() > (tip - joint).norm())
-        tip = p;
-    const double length = (tip - joint).norm();
-    if (length < 0.2 * H) not_a_body("no " + std::string(side > 0 ? "left" : "right") + " arm");
-    const Vector3d axis = (tip - joint) / length;
-    auto arm_section = [&](const Vector3d& at) -> std::optional<Contour> {
-      Vector3d u, v;
-      std::optional<Contour> best;
-      for (Contour& c : sections.across(at, axis, u, v)) {
-        // An arm's section lies within 15 cm of the axis; a tilted plane
-        // can also cut the torso, or the arm where it joins the torso.
-        bool small = true;
-        for (const Vector2d& p : c.points) small = small && p.norm() < 0.15;
-        if (!small) continue;
-        if (c.contains(Vector2d::Zero())) return std::move(c);
-        if (c.centroid.norm() < 0.06 && (!best || c.centroid.norm() < best->centroid.norm()))
-          best = std::move(c);
-      }
+    auto farthest = [&](const std::vector<int>& part) {
+      Vector3d best = joint;
+      for (int i : part)
+        if ((body.positions[static_cast<size_t>(i)] - joint).norm() > (best - joint).norm())
+          best = body.positions[static_cast<size_t>(i)];
       return best;
     };
+    Vector3d tip = joint;
+    if (arm_seed[s]) {
+      const double cut_y = arm_seed[s]->y();
+      const std::vector<int> arm = connected_part(body, neighbours, *arm_seed[s], [&](int i) {
+        return body.positions[static_cast<size_t>(i)].y() < cut_y;
+      });
+      for (int i : arm)
+        if (side * (body.positions[static_cast<size_t>(i)].x() - cx) <= 0)
+          not_a_body("the " + std::string(side > 0 ? "left" : "right") +
+                     " arm touches the body below its armpit");
+      tip = farthest(arm);
+    }
+    if ((tip - joint).norm() < 0.2 * H) {
+      const double armpit_reach = side * (result.points["armpit" + suffix].x() - cx);
+      Vector3d outermost = joint;
+      for (const Vector3d& p : body.positions)
+        if (side * (p.x() - outermost.x()) > 0) outermost = p;
+      tip = farthest(connected_part(body, neighbours, outermost, [&](int i) {
+        return side * (body.positions[static_cast<size_t>(i)].x() - cx) > armpit_reach;
+      }));
+    }
+    const double length = (tip - joint).norm();
+    if (length < 0.2 * H) not_a_body("no " + std::string(side > 0 ? "left" : "right") + " arm");
+    // The arm's centre line, followed from the armpit (T-pose: a quarter of
+    // the way to the tip) in steps of 1% of the height: each next point is
+    // the centroid of the arm's section across the current direction, so the
+    // line bends with the elbow. Where the hand splits into fingers the
+    // section is all the arm's contours near the line together.
+    struct ArmSection {
+      Vector3d centre;
+      double girth = 0;  // m, convex hull perimeter
+      double arc = 0;    // m along the centre line from the joint
+    };
+    auto arm_section = [&](const Vector3d& at,
+                           const Vector3d& direction) -> std::optional<ArmSection> {
+      Vector3d u, v;
+      std::vector<Vector2d> points;
+      Vector2d weighted = Vector2d::Zero();
+      double area = 0;
+      for (Contour& c : sections.across(at, direction, u, v)) {
+        // An arm's section lies within 15 cm of the line; a tilted plane can
+        // also cut the torso, or the arm where it joins the torso.
+        bool small = true;
+        for (const Vector2d& p : c.points) small = small && p.norm() < 0.15;
+        if (!small || (!c.contains(Vector2d::Zero()) && c.centroid.norm() > 0.06)) continue;
+        points.insert(points.end(), c.points.begin(), c.points.end());
+        weighted += c.area * c.centroid;
+        area += c.area;
+      }
+      if (area <= 0) return std::nullopt;
+      const Vector2d centroid = weighted / area;
+      return ArmSection{at + centroid.x() * u + centroid.y() * v,
+                        convex_hull_perimeter(std::move(points)), 0};
+    };
+    const Vector3d start = arm_seed[s] && (arm_start[s] - joint).norm() < 0.5 * length
+                               ? arm_start[s]
+                               : Vector3d(joint + 0.25 * (tip - joint));
+    std::vector<ArmSection> line{{joint, 0, 0}, {start, 0, (start - joint).norm()}};
+    const double step_along = 0.01 * H;
+    Vector3d direction = (tip - start).normalized();
+    // A plane that still cuts the arm where it joins the torso gives no
+    // section of the arm alone: the line goes on straight, up to 4 steps
+    // (beyond the hand's tip there is none).
+    Vector3d probe = start;
+    for (int i = 0, misses = 0; i < 400 && misses < 4; ++i) {
+      probe += step_along * direction;
+      const auto next = arm_section(probe, direction);
+      if (!next) {
+        ++misses;
+        continue;
+      }
+      misses = 0;
+      const ArmSection& last = line.back();
+      const Vector3d move = next->centre - last.centre;
+      if (move.dot(direction) < 0.5 * step_along) break;
+      direction = move.normalized();
+      line.push_back({next->centre, next->girth, last.arc + move.norm()});
+      probe = next->centre;
+    }
+    const double arm_length = line.back().arc + (tip - line.back().centre).norm();
     // The forearm narrows to the wrist and the hand is about as thin for a
     // while: the wrist is the first section (from the elbow) within 3% of the
-    // thinnest.
-    std::vector<std::pair<double, Vector3d>> girths;
-    for (int i = 0; i <= 26; ++i) {
-      const auto c = arm_section(joint + (0.60 + 0.01 * i) * length * axis);
-      if (c) girths.emplace_back(convex_hull_perimeter(c->points), c->centroid3);
-    }
-    if (girths.empty()) not_a_body("no wrist" + suffix);
+    // thinnest between 60% and 86% of the arm's length.
     double thinnest = std::numeric_limits<double>::max();
-    for (const auto& g : girths) thinnest = std::min(thinnest, g.first);
-    for (const auto& g : girths)
-      if (g.first <= 1.03 * thinnest) {
-        result.points["wrist" + suffix] = g.second;
-        break;
-      }
-    const Vector3d wrist = result.points["wrist" + suffix];
-    const Vector3d elbow_guess = joint + 0.55 * (wrist - joint);
-    const auto elbow = arm_section(elbow_guess);
-    result.points["elbow" + suffix] = elbow ? elbow->centroid3 : elbow_guess;
+    for (const ArmSection& a : line)
+      if (a.arc >= 0.60 * arm_length && a.arc <= 0.86 * arm_length)
+        thinnest = std::min(thinnest, a.girth);
+    if (thinnest == std::numeric_limits<double>::max()) not_a_body("no wrist" + suffix);
+    size_t wrist = 0;
+    while (!(line[wrist].arc >= 0.60 * arm_length && line[wrist].girth <= 1.03 * thinnest)) ++wrist;
+    result.points["wrist" + suffix] = line[wrist].centre;
+    // The elbow: 55% of the way along the centre line from the joint to the
+    // wrist (upper arm 0.186, forearm 0.146 of the height; Drillis & Contini
+    // 1966).
+    const double elbow_arc = 0.55 * line[wrist].arc;
+    size_t after = 1;
+    while (line[after].arc < elbow_arc) ++after;
+    const ArmSection& a = line[after - 1];
+    const ArmSection& b = line[after];
+    const double t = (elbow_arc - a.arc) / std::max(b.arc - a.arc, 1e-12);
+    result.points["elbow" + suffix] = a.centre + t * (b.centre - a.centre);
   }
   return result;
 }
