@@ -16,14 +16,16 @@ asan: setup
 	@cmake --preset asan >/dev/null
 	@cmake --build --preset asan
 
-# Maps a built-in fabric onto the built-in sample photo; results go to out/demo/.
+# Maps the built-in fabrics onto the built-in sample photo and drapes the
+# built-in dress on the built-in avatar; results go to out/demo/.
 demo: release
 	@./build/release/src/cli/toile demo -o out/demo
 
-# Every test through CTest, then the same tests under ASan+UBSan.
+# Every test through CTest, then the same tests under ASan+UBSan but those
+# labelled slow (the dozen whole drapes of drape_matrix_tests).
 test: build asan
 	@ctest --preset dev -j2
-	@ctest --preset asan -j2
+	@ctest --preset asan -j2 -LE slow
 
 bench: release
 	@bash scripts/run-benchmarks

@@ -5,3 +5,4 @@ target_link_libraries(mapping_bench PRIVATE toile::core toile_warnings benchmark
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim_bench.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/collide_bench.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/peer.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/drape_bench.cmake)

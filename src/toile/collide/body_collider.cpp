@@ -30,6 +30,10 @@ constexpr int kProximityPasses = 3;
 // (squared: (1 − 10⁻⁹)²), so the second pass after a push onto a flat
 // surface finds nothing to do.
 constexpr double kProximityFraction2 = (1.0 - 1e-9) * (1.0 - 1e-9);
+// Resting contact (see the header): the largest move per call (m²) and the
+// largest drift from the last full test (m²) served by the contact's plane.
+constexpr double kRestStep2 = 0.5e-3 * 0.5e-3;
+constexpr double kRestDrift2 = 1e-3 * 1e-3;
 
 Eigen::AlignedBox3d grown(Eigen::AlignedBox3d box, double by) {
   box.min().array() -= by;
@@ -206,6 +210,22 @@ void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3
   // Side known: this collider left the particle outside at `start`, so a
   // move inside must cross the surface, which the continuous test sees.
   const bool side_known = cache.left_at == start;
+  if (side_known && cache.resting && (p - start).squaredNorm() < kRestStep2 &&
+      (p - cache.contact_anchor).squaredNorm() < kRestDrift2) {
+    ++tally.hits;
+    const Eigen::Vector3d& n = cache.contact_normal;
+    const double depth = offset - (p - cache.contact_point).dot(n);
+    if (depth > 0.0) {
+      p += depth * n;
+      Eigen::Vector3d tangential = p - start;
+      tangential -= tangential.dot(n) * n;
+      const double slide = tangential.norm();
+      const double grip = friction * depth;
+      p -= slide <= grip ? tangential : Eigen::Vector3d(tangential * (grip / slide));
+    }
+    cache.left_at = p;
+    return;
+  }
   const Eigen::AlignedBox3d swept =
       grown(Eigen::AlignedBox3d(start.cwiseMin(p), start.cwiseMax(p)), offset + 10.0 * kBoxSlack);
   // Makes the cached candidates cover `box`: every triangle that may reach it.
@@ -352,6 +372,7 @@ void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3
     return true;
   };
   if (!moved) {
+    cache.resting = false;
     cache.left_at = p;
     return;
   }
@@ -367,6 +388,10 @@ void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3
   // a few more proximity passes, without friction.
   for (int pass = 1; pass < kProximityPasses && proximity(); ++pass) {
   }
+  cache.resting = true;
+  cache.contact_normal = contact_normal;
+  cache.contact_point = p - offset * contact_normal;
+  cache.contact_anchor = p;
   cache.left_at = p;
 }
 

@@ -14,7 +14,11 @@
 // cache_margin around its swept box, and reuses it while later swept boxes
 // stay inside; a particle proved outside at the end of one call (its next
 // `previous` is the position this collider left it at) needs no inside
-// search in the next. Results do not depend on the cache or on the threads:
+// search in the next. A particle resting against the body (it moved less
+// than 0.5 mm since, and drifted less than 1 mm from where the last full
+// test put it against the surface) is held above that contact's plane
+// without a test: within 0.03 mm of the surface where it curves with a
+// radius of 2 cm or more. Results do not depend on the cache or on the threads:
 // the brute-force mode (every triangle tested) gives the same positions.
 
 #include <array>
@@ -120,6 +124,10 @@ class BodyCollider final : public Collider {
     std::vector<int> candidates;
     std::vector<FloatBox> boxes;  ///< the candidates' bounding boxes, copied: read in sequence
     Eigen::Vector3d left_at = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    /// Resting contact: the surface point and outward normal the last full
+    /// test put the particle against, and where it left the particle then.
+    bool resting = false;
+    Eigen::Vector3d contact_point, contact_normal, contact_anchor;
   };
   struct Tally;
 

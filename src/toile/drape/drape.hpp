@@ -38,7 +38,15 @@ enum class DrapeStage { kArranged, kSewn, kDraped };
 struct DrapeSettings {
   double grid_cm = 2.0;  ///< particle spacing; the draping default of commercial tools
   FabricProperties fabric = fabric_preset("cotton_shirting");
-  SolverSettings solver;
+  /// The solver, with Provot's length correction capped at 10 passes per
+  /// substep: where a garment cannot fit without stretching (a neckline
+  /// corner) the correction cannot converge, and 100 passes cost ten times
+  /// the time for no better shape (docs/benchmarks.md, "Draping").
+  SolverSettings solver = [] {
+    SolverSettings s;
+    s.length_correction_iterations = 10;
+    return s;
+  }();
   SewingSettings sewing;
   /// m: while sewing, seam pairs closer than this are held closed
   /// (SolverSettings::seam_capture). On a body, cloth pressed against it
