@@ -195,7 +195,7 @@ struct ArmWrap {
 // The distance (m) a placed piece keeps from the body: the placed probe
 // points must all be at least this far outside.
 constexpr double kStartGap = 0.01;
-constexpr int kMaxGrowth = 20;  // tries, each 1 cm wider (torso) or further down the arm
+constexpr int kMaxGrowth = 20;  // tries, each 1 cm wider (torso) or down the arm and ½ cm wider
 
 template <class Wrap>
 bool clears_body(const Wrap& wrap, const std::vector<Vec2>& probes, const BodyCollider& collider) {
@@ -268,7 +268,8 @@ BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
       const std::vector<Vec2> probes = probe_points(piece, box, 4.0);
       int tries = 0;
       for (; tries < kMaxGrowth && !clears_body(w, probes, collider); ++tries) {
-        w.origin += kCm * w.along;  // off the armpit, down the arm
+        w.origin += kCm * w.along;  // off the armpit, down the arm,
+        w.radius += 0.5 * kCm;      // and wider, for a thick arm
       }
       if (tries == kMaxGrowth) fail(piece, "no tube round the arm clears the body");
       arms.emplace(piece.name, w);
