@@ -386,7 +386,17 @@ void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3
   // Offset above one triangle's plane, or moved back along it by friction,
   // can be nearer than offset to its neighbours where the body curves:
   // a few more proximity passes, without friction.
-  for (int pass = 1; pass < kProximityPasses && proximity(); ++pass) {
+  int pass = 1;
+  while (pass < kProximityPasses && proximity()) ++pass;
+  // Still too near after every pass: squeezed in a crease narrower than two
+  // offsets (under an arm), where each push lands too near the other side.
+  // The particle stays where this collider left it, outside, rather than
+  // shuttle between the two sides from call to call.
+  if (pass == kProximityPasses && side_known && too_near(nearest_within(offset))) {
+    p = start;
+    cache.resting = false;
+    cache.left_at = p;
+    return;
   }
   cache.resting = true;
   cache.contact_normal = contact_normal;

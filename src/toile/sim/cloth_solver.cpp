@@ -138,6 +138,9 @@ StepReport ClothSolver::step(const StepMode& mode) {
     if (mode.length_correction) correct_lengths();
     close_captured_seams();
     collide();
+    // Again: the two particles of a closed seam pair, collided apart (each
+    // pushed from its own side of a crease, as under an arm), meet again.
+    close_captured_seams();
     update_velocities(h);
   }
   const StepReport report = check_state();
