@@ -120,7 +120,22 @@ void throw_if_unstable(const StepReport& step, const char* phase) {
 ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
                          const BodyCollider& collider, const DrapeSettings& settings,
                          DrapeReport& report) {
-  validate_garment(garment);
+  // Seam sides may differ by a gather or ease (GarmentCode's waistbands
+  // gather a few cm; pair_seam spreads the difference), not by a wrong edge:
+  // up to 1 cm, or 10% of the longer side.
+  validate_garment(garment, std::numeric_limits<double>::infinity());
+  for (const Seam& seam : garment.seams) {
+    const SeamCheck c = check_seam(garment, seam);
+    const double allowed = std::max(1.0, 0.1 * std::max(c.length_a_cm, c.length_b_cm));
+    if (c.mismatch_cm() > allowed) {
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "its sides differ in length by %.1f cm (%.1f vs %.1f), more than a gather "
+                    "(%.1f cm)",
+                    c.mismatch_cm(), c.length_a_cm, c.length_b_cm, allowed);
+      throw InputError("garment '" + garment.name + "', seam '" + seam.name + "': " + line);
+    }
+  }
   BodyPlacement placement = place_on_body(garment, body, collider, settings.placement);
   report.used_pattern_placement = placement.uses_pattern_placement;
   report.notes.insert(report.notes.end(), placement.notes.begin(), placement.notes.end());

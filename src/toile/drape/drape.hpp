@@ -102,7 +102,8 @@ ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
                          DrapeReport& report);
 
 /// Drapes `garment` on `body`. Throws InputError for a garment whose seams
-/// do not match (validate_garment), pieces that cannot be placed, or
+/// do not match (sides differing by more than 1 cm or 10% of the longer: a
+/// gather is fine, a wrong edge is not), pieces that cannot be placed, or
 /// settings the solver refuses; sewing that does not close and a cloth that
 /// does not come to rest are not errors: the report says so.
 DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSettings& settings);
