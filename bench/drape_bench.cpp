@@ -56,9 +56,15 @@ void drape_dress(benchmark::State& state, bool real, double grid_cm, bool octree
       static_cast<double>(report.collision_tests) / static_cast<double>(report.collision_queries);
 }
 
-void BM_DressGarmentCodeBody2cm(benchmark::State& s) { drape_dress(s, true, 2.0, true); }
-void BM_DressGarmentCodeBody1cm(benchmark::State& s) { drape_dress(s, true, 1.0, true); }
-void BM_DressAvatar2cm(benchmark::State& s) { drape_dress(s, false, 2.0, true); }
+void BM_DressGarmentCodeBody2cm(benchmark::State& s) {
+  drape_dress(s, true, 2.0, true);
+}
+void BM_DressGarmentCodeBody1cm(benchmark::State& s) {
+  drape_dress(s, true, 1.0, true);
+}
+void BM_DressAvatar2cm(benchmark::State& s) {
+  drape_dress(s, false, 2.0, true);
+}
 
 BENCHMARK(BM_DressGarmentCodeBody2cm)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_DressGarmentCodeBody1cm)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();

@@ -79,14 +79,16 @@ void write_renders(const fs::path& dir, const DrapeBody& body, const ClothModel&
 // name), or a built-in sample.
 Garment choose_garment(const DrapeJob& job, std::vector<std::string>& notes) {
   if (job.pattern.empty()) {
-    return make_sample_garment(job.garment.empty() ? std::string(kDefaultDrapeGarment) : job.garment);
+    return make_sample_garment(job.garment.empty() ? std::string(kDefaultDrapeGarment)
+                                                   : job.garment);
   }
   PatternFile file = load_pattern_file(job.pattern);
   std::vector<Garment>& garments = file.pattern.garments;
   if (job.garment.empty()) {
     if (garments.size() > 1) {
       notes.push_back(job.pattern + " has " + std::to_string(garments.size()) +
-                      " garments; draped the first, '" + garments[0].name + "' (pick one with --garment)");
+                      " garments; draped the first, '" + garments[0].name +
+                      "' (pick one with --garment)");
     }
     return garments.at(0);
   }
@@ -138,17 +140,16 @@ int run_drape(const DrapeJob& job) {
 
   std::vector<std::string> notes;
   const Garment garment = choose_garment(job, notes);
-  const std::string fabric = !job.fabric.empty()      ? job.fabric
+  const std::string fabric = !job.fabric.empty()       ? job.fabric
                              : !garment.fabric.empty() ? garment.fabric
                                                        : std::string("cotton_shirting");
   settings.fabric = fabric_preset(fabric);
 
   const DrapeBody body =
-      job.body.empty()
-          ? avatar_body(job.avatar.empty() ? kDefaultAvatarSize : job.avatar)
-          : load_body(job.body, job.import_options,
-                      job.landmarks.empty() ? std::nullopt
-                                            : std::optional<fs::path>(job.landmarks));
+      job.body.empty() ? avatar_body(job.avatar.empty() ? kDefaultAvatarSize : job.avatar)
+                       : load_body(job.body, job.import_options,
+                                   job.landmarks.empty() ? std::nullopt
+                                                         : std::optional<fs::path>(job.landmarks));
 
   DrapeResult result;
   {
@@ -161,7 +162,8 @@ int run_drape(const DrapeJob& job) {
 
   if (!job.glb.empty()) write_drape_glb(job.glb, body, result.cloth);
   if (!job.obj.empty()) write_drape_obj(job.obj, body, result.cloth);
-  if (!job.renders.empty()) write_renders(job.renders, body, result.cloth, job.render_size, job.quiet);
+  if (!job.renders.empty())
+    write_renders(job.renders, body, result.cloth, job.render_size, job.quiet);
   if (!job.report.empty()) {
     nlohmann::json j = drape_report_json(report);
     j["garment"] = garment.name;
@@ -176,8 +178,8 @@ int run_drape(const DrapeJob& job) {
         "draped %s on %s: %d particles, %d body triangles, %.2f s (sewing %.2f s, settling %.2f "
         "s), seam gap %.2f mm, %d particles inside the body, strain p99 %.3f\n",
         garment.name.c_str(), body.source.c_str(), report.particles, report.body_triangles,
-        report.seconds_total, report.seconds_sewing, report.seconds_settle,
-        report.seam_gap_max_mm, report.penetrating_particles, report.strain_p99);
+        report.seconds_total, report.seconds_sewing, report.seconds_settle, report.seam_gap_max_mm,
+        report.penetrating_particles, report.strain_p99);
     if (!job.glb.empty()) std::printf("wrote %s\n", job.glb.c_str());
     if (!job.obj.empty()) std::printf("wrote %s\n", job.obj.c_str());
     if (!job.report.empty()) std::printf("wrote %s\n", job.report.c_str());
@@ -242,7 +244,8 @@ Runner add_drape_command(CLI::App& app) {
       ->default_str("draped");
   cmd->add_flag("--no-octree", job->no_octree,
                 "Test every body triangle (the brute-force reference)");
-  cmd->add_option("-o,--output", job->glb, "glTF binary of the dressed body")->capture_default_str();
+  cmd->add_option("-o,--output", job->glb, "glTF binary of the dressed body")
+      ->capture_default_str();
   cmd->add_option("--obj", job->obj, "OBJ of the dressed body (objects body and garment)");
   cmd->add_option("--renders", job->renders, "Folder for front/back/left/right/three-quarter PNGs");
   cmd->add_option("--render-size", job->render_size, "Render width and height (px)")

@@ -231,10 +231,10 @@ TEST(Cli, DrapeWritesGltfObjRendersAndTheReport) {
     EXPECT_EQ(image.rows, 64);
   }
   const auto report = nlohmann::json::parse(slurp(dir.path() / "report.json"));
-  for (const char* key : {"particles", "springs", "body_triangles", "seconds_total",
-                          "seconds_sewing", "seconds_settle", "steps", "seam_gap_max_mm",
-                          "penetrating_particles", "penetration_max_mm", "strain_max",
-                          "strain_p99", "collision_tests"}) {
+  for (const char* key :
+       {"particles", "springs", "body_triangles", "seconds_total", "seconds_sewing",
+        "seconds_settle", "steps", "seam_gap_max_mm", "penetrating_particles", "penetration_max_mm",
+        "strain_max", "strain_p99", "collision_tests"}) {
     EXPECT_TRUE(report.contains(key)) << key;
   }
   EXPECT_TRUE(report["sewn"].get<bool>());
@@ -252,8 +252,8 @@ TEST(Cli, DrapeRefusesBadBodiesAndPatternsAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(out));
 
   // A skirt whose first seam sews the back's hem to the front's side.
-  auto pattern = nlohmann::json::parse(slurp(std::string(TOILE_SOURCE_DIR) +
-                                             "/data/garments/straight_skirt.json"));
+  auto pattern = nlohmann::json::parse(
+      slurp(std::string(TOILE_SOURCE_DIR) + "/data/garments/straight_skirt.json"));
   pattern["garments"][0]["seams"][0]["b"]["from"] = 0;
   pattern["garments"][0]["seams"][0]["b"]["to"] = 1;
   std::ofstream(dir.path() / "bad.json") << pattern.dump();

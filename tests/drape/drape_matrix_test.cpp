@@ -37,27 +37,30 @@ class DrapeMatrix : public testing::TestWithParam<std::tuple<std::string, std::s
 TEST_P(DrapeMatrix, ClosedOutsideAndUnstrained) {
   const auto& [body_name, garment_name] = GetParam();
   if (body_name != "avatar" && !std::filesystem::exists(kBodies / body_name)) {
-    GTEST_SKIP() << (kBodies / body_name) << " is absent (../shared/data is not beside the project)";
+    GTEST_SKIP() << (kBodies / body_name)
+                 << " is absent (../shared/data is not beside the project)";
   }
   const DrapeResult r = drape(make_sample_garment(garment_name), body(body_name), {});
   EXPECT_TRUE(r.report.sewn);
   EXPECT_LT(r.report.seam_gap_max_mm, 1.0);
-  EXPECT_EQ(r.report.penetrating_particles, 0) << "deepest " << r.report.penetration_max_mm << " mm";
+  EXPECT_EQ(r.report.penetrating_particles, 0)
+      << "deepest " << r.report.penetration_max_mm << " mm";
   EXPECT_LT(r.report.strain_p99, 0.40);
   EXPECT_TRUE(r.report.at_rest) << "max speed " << r.report.max_speed << " m/s";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    SamplesOnBodies, DrapeMatrix,
-    testing::Combine(testing::Values("avatar", "makehuman_body.obj", "garmentcode_mean_female.obj"),
-                     testing::ValuesIn(sample_garment_names())),
-    [](const testing::TestParamInfo<DrapeMatrix::ParamType>& param) {
-      std::string name = std::get<0>(param.param) + "_" + std::get<1>(param.param);
-      for (char& c : name) {
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-      }
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(SamplesOnBodies, DrapeMatrix,
+                         testing::Combine(testing::Values("avatar", "makehuman_body.obj",
+                                                          "garmentcode_mean_female.obj"),
+                                          testing::ValuesIn(sample_garment_names())),
+                         [](const testing::TestParamInfo<DrapeMatrix::ParamType>& param) {
+                           std::string name =
+                               std::get<0>(param.param) + "_" + std::get<1>(param.param);
+                           for (char& c : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace toile

@@ -70,7 +70,8 @@ TEST(Placement, SamplesStartOutsideTheAvatar) {
         EXPECT_GT(side * mean.x(), 0.15) << name << " " << piece.name;
       } else {
         const double z_centre = avatar().landmarks.at(landmark).z();
-        EXPECT_EQ(mean.z() > z_centre, piece.side == PieceSide::kFront) << name << " " << piece.name;
+        EXPECT_EQ(mean.z() > z_centre, piece.side == PieceSide::kFront)
+            << name << " " << piece.name;
       }
     }
   }

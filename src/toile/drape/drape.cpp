@@ -108,11 +108,11 @@ void note_open_seams(const ClothModel& model, const Garment& garment, double tol
 
 void throw_if_unstable(const StepReport& step, const char* phase) {
   if (step.ok()) return;
-  throw InputError(std::string("the simulation became unstable while ") + phase + " (step " +
-                   std::to_string(step.step) + ", particle " + std::to_string(step.particle) +
-                   (step.status == StepStatus::kNotFinite ? " is not finite"
-                                                          : " moves faster than the limit") +
-                   "); try a smaller time step, more substeps or a coarser grid");
+  throw InputError(
+      std::string("the simulation became unstable while ") + phase + " (step " +
+      std::to_string(step.step) + ", particle " + std::to_string(step.particle) +
+      (step.status == StepStatus::kNotFinite ? " is not finite" : " moves faster than the limit") +
+      "); try a smaller time step, more substeps or a coarser grid");
 }
 
 }  // namespace

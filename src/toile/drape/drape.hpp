@@ -72,9 +72,9 @@ struct DrapeReport {
   int body_triangles = 0;
   double seconds_total = 0.0, seconds_sewing = 0.0, seconds_settle = 0.0;
   int sewing_steps = 0, settle_steps = 0;
-  bool sewn = false;     ///< every seam closed below the sewing tolerance
-  bool at_rest = false;  ///< the cloth came to rest before the cap
-  double seam_gap_max_mm = 0.0;  ///< largest seam gap when sewing stopped
+  bool sewn = false;              ///< every seam closed below the sewing tolerance
+  bool at_rest = false;           ///< the cloth came to rest before the cap
+  double seam_gap_max_mm = 0.0;   ///< largest seam gap when sewing stopped
   int penetrating_particles = 0;  ///< inside the body after the run
   double penetration_max_mm = 0.0;
   double strain_max = 0.0, strain_p99 = 0.0;  ///< |l − l0| / l0 over structural springs

@@ -42,7 +42,8 @@ std::vector<Vec2> probe_points(const Piece& piece, const PieceBox& box, double s
       for (std::size_t i = 0, j = piece.outline.size() - 1; i < piece.outline.size(); j = i++) {
         const Vec2& a = piece.outline[i];
         const Vec2& b = piece.outline[j];
-        if ((a.y() > y) != (b.y() > y) && x < a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
+        if ((a.y() > y) != (b.y() > y) &&
+            x < a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
           inside = !inside;
         }
       }
@@ -77,8 +78,8 @@ class WrapEllipse {
     const double half = arc_[kSamples - 1];
     const double sign = s < 0 ? -1.0 : 1.0;
     const double t = std::min(std::abs(s), half);
-    const std::size_t k = static_cast<std::size_t>(
-        std::lower_bound(arc_.begin(), arc_.end(), t) - arc_.begin());
+    const std::size_t k =
+        static_cast<std::size_t>(std::lower_bound(arc_.begin(), arc_.end(), t) - arc_.begin());
     double phi = std::numbers::pi;
     if (k == 0) {
       phi = 0.0;
@@ -116,7 +117,8 @@ Eigen::Vector2d torso_extent(const Landmarks& lm, double cx, double cz, double y
   }
   Eigen::Vector2d extent = Eigen::Vector2d::Zero();
   for (const Level& l : levels) {
-    if (l.y >= y0 && l.y <= y1) extent = extent.cwiseMax(Eigen::Vector2d(l.half_width, l.half_depth));
+    if (l.y >= y0 && l.y <= y1)
+      extent = extent.cwiseMax(Eigen::Vector2d(l.half_width, l.half_depth));
   }
   if (extent.isZero()) {
     const Level& nearest = *std::min_element(levels.begin(), levels.end(), [&](auto& p, auto& q) {
@@ -154,8 +156,9 @@ bool pattern_placement_fits(const Garment& garment, const DrapeBody& body,
   }
   const Eigen::AlignedBox3d body_box = mesh_bounds(body.mesh);
   if (body_box.contains(garment_box.center())) return true;
-  notes.push_back("the pattern's own 3D placement is not on this body (its centre lies outside "
-                  "the body's box); arranged by the body's landmarks instead");
+  notes.push_back(
+      "the pattern's own 3D placement is not on this body (its centre lies outside "
+      "the body's box); arranged by the body's landmarks instead");
   return false;
 }
 
@@ -245,7 +248,8 @@ BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
       fail(piece, "it has no arrangement (a landmark to start next to)");
     }
     const Arrangement& arr = *piece.arrangement;
-    if (!lm.points.contains(arr.landmark)) fail(piece, "the body has no landmark '" + arr.landmark + "'");
+    if (!lm.points.contains(arr.landmark))
+      fail(piece, "the body has no landmark '" + arr.landmark + "'");
     const PieceBox box = box_of(piece);
     if (const auto side = arm_side(arr.landmark)) {
       const Eigen::Vector3d shoulder = lm.at("shoulder_" + *side);
@@ -278,12 +282,15 @@ BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
     const Eigen::Vector3d& centre = lm.at(arr.landmark);
     const double dy = garment_dy ? *garment_dy : centre.y() - kCm * 0.5 * (box.y0 + box.y1);
     const Vec3 offset = kCm * arr.offset_cm;
-    const Eigen::Vector2d extent = torso_extent(lm, centre.x(), centre.z(),
-                                                kCm * box.y0 + dy + offset.y(),
-                                                kCm * box.y1 + dy + offset.y());
+    const Eigen::Vector2d extent = torso_extent(
+        lm, centre.x(), centre.z(), kCm * box.y0 + dy + offset.y(), kCm * box.y1 + dy + offset.y());
     const std::vector<Vec2> probes = probe_points(piece, box, 4.0);
-    TorsoWrap w{{centre.x(), centre.z()}, nullptr, piece.side == PieceSide::kFront ? 1.0 : -1.0,
-                dy, offset, box.centre_x()};
+    TorsoWrap w{{centre.x(), centre.z()},
+                nullptr,
+                piece.side == PieceSide::kFront ? 1.0 : -1.0,
+                dy,
+                offset,
+                box.centre_x()};
     int tries = 0;
     for (; tries < kMaxGrowth; ++tries) {
       const Eigen::Vector2d axes =

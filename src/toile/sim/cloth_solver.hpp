@@ -10,9 +10,9 @@
 
 #include <Eigen/Core>
 
+#include "toile/collide/collider.hpp"
 #include "toile/sim/cloth_model.hpp"
 #include "toile/sim/cloth_state.hpp"
-#include "toile/collide/collider.hpp"
 #include "toile/sim/fabric_properties.hpp"
 
 namespace toile {
@@ -43,7 +43,7 @@ struct SolverSettings {
   /// pairs this close; the cloth around them then gives, not the seam.
   /// 0: seams are springs only, as in the paper.
   double seam_capture = 0.0;
-  double max_speed = 50.0;                 ///< m/s; a faster or non-finite particle stops the run
+  double max_speed = 50.0;  ///< m/s; a faster or non-finite particle stops the run
 };
 
 /// What a step applies. The paper's sewing alternates the two phases below
@@ -152,7 +152,7 @@ class ClothSolver {
   double damping_;                     // s (Rayleigh)
   std::vector<SolverSpring> springs_;  // sorted by colour
   std::vector<std::size_t>
-      color_begin_;  // springs_ of colour c: [color_begin_[c], color_begin_[c + 1])
+      color_begin_;              // springs_ of colour c: [color_begin_[c], color_begin_[c + 1])
   std::vector<SeamLink> seams_;  // the seam springs' particles
   std::vector<ConstraintTarget> constraints_;
   std::vector<const Collider*> colliders_;

@@ -37,7 +37,8 @@ ClothModel garment_cloth(const Garment& garment, double grid_cm, const PiecePlac
     for (const auto& [pa, pb] :
          pair_seam(mesh_a, span_particles(mesh_a, a, seam.a.span), mesh_b,
                    span_particles(mesh_b, b, seam.b.span), seam.same_direction)) {
-      if (first_a + pa != first_b + pb) model.seams.push_back({first_a + pa, first_b + pb, static_cast<int>(k)});
+      if (first_a + pa != first_b + pb)
+        model.seams.push_back({first_a + pa, first_b + pb, static_cast<int>(k)});
     }
   }
   return model;

@@ -12,9 +12,9 @@
 
 #include <Eigen/Core>
 
+#include "toile/collide/collider.hpp"
 #include "toile/sim/cloth_model.hpp"
 #include "toile/sim/cloth_solver.hpp"
-#include "toile/collide/collider.hpp"
 #include "toile/sim/fabric_properties.hpp"
 
 namespace toile {
