@@ -3,12 +3,21 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 
+#include "test_util.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/collide/body_collider.hpp"
 #include "toile/drape/drape.hpp"
+#include "toile/drape/drape_output.hpp"
 #include "toile/error.hpp"
 #include "toile/pattern/sample_garments.hpp"
 #include "toile/sim/garment_cloth.hpp"
@@ -149,6 +158,63 @@ TEST(Drape, StraightSkirtSewsAndRestsOnTheAvatar) {
   }
   EXPECT_NEAR(top, avatar().landmarks.at("waist").y(), 0.05);
   EXPECT_LT(bottom, avatar().landmarks.at("hips").y() - 0.3);
+}
+
+// A body file in centimetres with z up: simulated y up in metres, written
+// back in the file's own axes (metres), and every output vertex of the body
+// is an input vertex scaled to metres.
+TEST(DrapeOutput, ObjIsInTheBodyFilesOwnAxes) {
+  const test::TempDir dir;
+  NamedMesh z_up{"body", avatar().mesh, {0.5, 0.5, 0.5, 1.0}, false};
+  for (V& p : z_up.mesh.positions) p = 100.0 * V(p.x(), -p.z(), p.y());  // y up → z up, cm
+  z_up.mesh.normals.clear();
+  write_obj(dir.path() / "z_up.obj", std::span<const NamedMesh>(&z_up, 1));
+  const DrapeBody body = load_body(dir.path() / "z_up.obj");
+  EXPECT_NEAR(mesh_bounds(body.mesh).sizes().y(), mesh_bounds(avatar().mesh).sizes().y(), 1e-6);
+
+  ClothModel cloth;  // one triangle is enough to write a garment
+  cloth.positions = {V(0, 1, 0.3), V(0.1, 1, 0.3), V(0, 1.1, 0.3)};
+  cloth.triangles = {
+      {{0, 1, 2}, {Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0), Eigen::Vector2d(0, 10)}}};
+  write_drape_obj(dir.path() / "out.obj", body, cloth);
+  std::ifstream in(dir.path() / "out.obj");
+  std::string line, object;
+  std::vector<V> written, expected;
+  while (std::getline(in, line)) {
+    if (line.starts_with("o ")) object = line.substr(2);
+    if (object != "body" || !line.starts_with("v ")) continue;
+    std::istringstream fields(line.substr(2));
+    V p;
+    fields >> p.x() >> p.y() >> p.z();
+    written.push_back(p);
+  }
+  for (const V& p : z_up.mesh.positions) expected.push_back(0.01 * p);
+  ASSERT_EQ(written.size(), expected.size());
+  // The import renumbers vertices (in order of first use): every written
+  // vertex must be an expected one, found through a grid of 1 mm cells.
+  std::map<std::array<long, 3>, std::vector<V>> cells;
+  const auto cell = [](const V& p) {
+    return std::array<long, 3>{std::lround(std::floor(p.x() * 1e3)),
+                               std::lround(std::floor(p.y() * 1e3)),
+                               std::lround(std::floor(p.z() * 1e3))};
+  };
+  for (const V& p : expected) cells[cell(p)].push_back(p);
+  double worst = 0.0;
+  for (const V& p : written) {
+    double nearest = 1e9;
+    const auto c = cell(p);
+    for (long dx = -1; dx <= 1; ++dx) {
+      for (long dy = -1; dy <= 1; ++dy) {
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == cells.end()) continue;
+          for (const V& q : it->second) nearest = std::min(nearest, (p - q).norm());
+        }
+      }
+    }
+    worst = std::max(worst, nearest);
+  }
+  EXPECT_LT(worst, 1e-6);
 }
 
 }  // namespace
