@@ -62,5 +62,18 @@ INSTANTIATE_TEST_SUITE_P(SamplesOnBodies, DrapeMatrix,
                            return name;
                          });
 
+// The paper's explicit integrator drapes too: drape() gives it the substeps
+// its stability limit needs.
+TEST(DrapeExplicit, GetsTheSubstepsItNeeds) {
+  DrapeSettings settings;
+  settings.grid_cm = 4.0;
+  settings.solver.integrator = Integrator::kExplicit;
+  const DrapeResult r = drape(make_sample_garment("straight_skirt"), body("avatar"), settings);
+  EXPECT_TRUE(r.report.sewn);
+  EXPECT_TRUE(r.report.at_rest);
+  EXPECT_EQ(r.report.penetrating_particles, 0);
+  EXPECT_LT(r.report.strain_p99, 0.10);
+}
+
 }  // namespace
 }  // namespace toile

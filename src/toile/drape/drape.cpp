@@ -178,11 +178,26 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   sewing.on_step = [&](int step, double gap, const ClothState& state) {
     progress("sewing", step, gap, state);
   };
-  // Sewn frictionless: seams pull their pieces across the body (over a
-  // shoulder, under an arm), and friction would hold them where they touch.
+  // Sewn frictionless, as commercial tools sew: the seams draw their pieces
+  // across the body (over a shoulder, under an arm), where friction would
+  // only slow them.
   FabricProperties sewing_fabric = settings.fabric;
   sewing_fabric.friction = 0.0;
-  SolverSettings sewing_solver = settings.solver;
+  SolverSettings stepping = settings.solver;
+  if (stepping.integrator == Integrator::kExplicit) {
+    // The paper's explicit integrator is stable only below its step limit
+    // (ClothSolver::explicit_time_step_limit), seam springs included: take
+    // the substeps that keep it at half of that.
+    ClothModel with_seams = model;
+    for (const SeamPair& s : model.seams) {
+      with_seams.springs.push_back(make_spring(model, s.a, s.b, SpringKind::kSeam));
+    }
+    const double limit =
+        ClothSolver(with_seams, settings.fabric, stepping).explicit_time_step_limit();
+    stepping.substeps = std::max(stepping.substeps,
+                                 static_cast<int>(std::ceil(stepping.time_step / (0.5 * limit))));
+  }
+  SolverSettings sewing_solver = stepping;
   sewing_solver.seam_capture = settings.seam_capture;
   const Collider* colliders[] = {&collider};
   const SewingReport sewn = sew(model, sewing_fabric, sewing_solver, sewing, colliders);
@@ -197,7 +212,7 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   // Merging, then draping until at rest.
   const Clock::time_point settle_start = Clock::now();
   MergedCloth merged = merge_sewn_pieces(model);
-  SolverSettings settle_settings = settings.solver;
+  SolverSettings settle_settings = stepping;
   settle_settings.drag = settings.settle_drag;
   ClothSolver solver(merged.model, settings.fabric, settle_settings);
   solver.add_collider(collider);
