@@ -204,13 +204,14 @@ Runner add_drape_command(CLI::App& app) {
                                                 {"m", LengthUnit::kMetre},
                                                 {"cm", LengthUnit::kCentimetre},
                                                 {"mm", LengthUnit::kMillimetre}};
-  cmd->add_option("--units", job->import_options.unit, "Body file units")
-      ->transform(CLI::CheckedTransformer(units))
+  cmd->add_option("--units", job->import_options.unit, "Body file units: auto, m, cm, mm")
+      ->transform(CLI::CheckedTransformer(units).description(""))
       ->default_str("auto");
   const std::map<std::string, UpAxis> axes{
       {"auto", UpAxis::kAuto}, {"x", UpAxis::kX}, {"y", UpAxis::kY}, {"z", UpAxis::kZ}};
-  cmd->add_option("--up", job->import_options.up, "Body file up axis")
-      ->transform(CLI::CheckedTransformer(axes))
+  cmd->add_option("--up", job->import_options.up,
+                  "Body file up axis: auto (the longest extent), x, y, z")
+      ->transform(CLI::CheckedTransformer(axes).description(""))
       ->default_str("auto");
   cmd->add_option("--landmarks", job->landmarks, "Landmark side file overriding found landmarks")
       ->check(CLI::ExistingFile);
@@ -228,19 +229,19 @@ Runner add_drape_command(CLI::App& app) {
   cmd->add_option("--placement", job->placement,
                   "pattern: keep a pattern's own 3D placement when it fits the body; auto: "
                   "arrange by the body's landmarks")
-      ->transform(CLI::CheckedTransformer(placements))
+      ->transform(CLI::CheckedTransformer(placements).description(""))
       ->default_str("pattern");
   const std::map<std::string, Integrator> solvers{{"xpbd", Integrator::kXpbd},
                                                   {"explicit", Integrator::kExplicit}};
   cmd->add_option("--solver", job->integrator, "xpbd, or the paper's explicit integrator")
-      ->transform(CLI::CheckedTransformer(solvers))
+      ->transform(CLI::CheckedTransformer(solvers).description(""))
       ->default_str("xpbd");
   const std::map<std::string, DrapeStage> stages{{"arranged", DrapeStage::kArranged},
                                                  {"sewn", DrapeStage::kSewn},
                                                  {"draped", DrapeStage::kDraped}};
   cmd->add_option("--stop-after", job->stop_after,
-                  "Write the garment as arranged, sewn (not merged) or draped")
-      ->transform(CLI::CheckedTransformer(stages))
+                  "What to write: the garment arranged, sewn (not merged) or draped")
+      ->transform(CLI::CheckedTransformer(stages).description(""))
       ->default_str("draped");
   cmd->add_flag("--no-octree", job->no_octree,
                 "Test every body triangle (the brute-force reference)");
