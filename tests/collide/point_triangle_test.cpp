@@ -2,6 +2,8 @@
 
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "toile/collide/point_triangle.hpp"
 
 namespace toile {
