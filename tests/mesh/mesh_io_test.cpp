@@ -20,9 +20,9 @@
 namespace toile {
 namespace {
 
+using test::TempDir;
 using testing::box;
 using testing::grid;
-using testing::TempDir;
 using testing::write_text;
 using V = Eigen::Vector3d;
 

@@ -59,11 +59,8 @@ SolverSettings sewing_solver(Integrator integrator, const ClothModel& model,
   SolverSettings settings;
   settings.integrator = integrator;
   if (integrator == Integrator::kExplicit) {
-    ClothModel with_seams = model;
-    for (const SeamPair& s : model.seams) {
-      with_seams.springs.push_back(make_spring(model, s.a, s.b, SpringKind::kSeam));
-    }
-    const double limit = ClothSolver(with_seams, fabric, settings).explicit_time_step_limit();
+    const double limit =
+        ClothSolver(with_seam_springs(model), fabric, settings).explicit_time_step_limit();
     settings.substeps = static_cast<int>(std::ceil(settings.time_step / (0.5 * limit)));
   }
   return settings;
@@ -208,11 +205,7 @@ TEST(SeamCapture, HoldsNearPairsClosed) {
     settings.seam_capture = capture;
     settings.gravity = Eigen::Vector3d::Zero();
     settings.seam_stiffness = 1e-4;  // N/m: all but no pull
-    ClothModel with_seams = model;
-    for (const SeamPair& s : model.seams) {
-      with_seams.springs.push_back(make_spring(model, s.a, s.b, SpringKind::kSeam));
-    }
-    ClothSolver solver(with_seams, fabric_preset("cotton_shirting"), settings);
+    ClothSolver solver(with_seam_springs(model), fabric_preset("cotton_shirting"), settings);
     solver.step(kUnloadPhase);
     const double gap = max_seam_gap(solver.state().positions, model.seams);
     if (capture > 0.005) {

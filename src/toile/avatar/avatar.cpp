@@ -9,6 +9,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "toile/avatar/convex_hull.hpp"
 #include "toile/avatar/isosurface.hpp"
 #include "toile/error.hpp"
 
@@ -252,29 +253,6 @@ struct KeySection {
   double centre_z = 0;
   double girth = 0;  // m
 };
-
-// Perimeter of the convex hull of points (Andrew's monotone chain).
-double convex_hull_perimeter(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  std::vector<Eigen::Vector2d> hull(2 * p.size());
-  size_t k = 0;
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-  };
-  for (size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
-    hull[k++] = p[i];
-  }
-  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0) --k;
-    hull[k++] = p[i - 1];
-  }
-  double perimeter = 0;
-  for (size_t i = 0; i + 1 < k; ++i) perimeter += (hull[i + 1] - hull[i]).norm();
-  return perimeter;
-}
 
 // The body as an implicit function: negative inside, about the distance.
 class BodyModel {

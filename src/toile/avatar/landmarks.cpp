@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "toile/avatar/convex_hull.hpp"
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
 
@@ -43,29 +44,6 @@ struct Contour {
     return inside;
   }
 };
-
-double convex_hull_perimeter(std::vector<Vector2d> p) {
-  if (p.size() < 3) return 0;
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  std::vector<Vector2d> hull(2 * p.size());
-  size_t k = 0;
-  auto cross = [](const Vector2d& o, const Vector2d& a, const Vector2d& b) {
-    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-  };
-  for (size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
-    hull[k++] = p[i];
-  }
-  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0) --k;
-    hull[k++] = p[i - 1];
-  }
-  double perimeter = 0;
-  for (size_t i = 0; i + 1 < k; ++i) perimeter += (hull[i + 1] - hull[i]).norm();
-  return perimeter;
-}
 
 // Plane sections of a mesh: each triangle the plane crosses gives a segment
 // between two crossed edges; segments are chained through their shared edges

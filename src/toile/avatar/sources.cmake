@@ -2,6 +2,7 @@
 # skeleton, polygonized and smoothed) and landmarks found on any body.
 add_library(toile_avatar
   avatar/avatar.cpp
+  avatar/convex_hull.cpp
   avatar/isosurface.cpp
   avatar/landmarks.cpp
 )

@@ -217,11 +217,7 @@ void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3
     const double depth = offset - (p - cache.contact_point).dot(n);
     if (depth > 0.0) {
       p += depth * n;
-      Eigen::Vector3d tangential = p - start;
-      tangential -= tangential.dot(n) * n;
-      const double slide = tangential.norm();
-      const double grip = friction * depth;
-      p -= slide <= grip ? tangential : Eigen::Vector3d(tangential * (grip / slide));
+      apply_contact_friction(p, start, n, depth, friction);
     }
     cache.left_at = p;
     return;
@@ -376,12 +372,7 @@ void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3
     cache.left_at = p;
     return;
   }
-  // Coulomb friction on the tangential displacement over the substep.
-  Eigen::Vector3d tangential = p - start;
-  tangential -= tangential.dot(contact_normal) * contact_normal;
-  const double slide = tangential.norm();
-  const double grip = friction * depth;
-  p -= slide <= grip ? tangential : Eigen::Vector3d(tangential * (grip / slide));
+  apply_contact_friction(p, start, contact_normal, depth, friction);
   ++tally.contacts;
   // Offset above one triangle's plane, or moved back along it by friction,
   // can be nearer than offset to its neighbours where the body curves:

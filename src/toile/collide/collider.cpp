@@ -12,11 +12,7 @@ void PlaneCollider::resolve(std::span<const Eigen::Vector3d> previous,
     if (inverse_masses[i] == 0.0 || p.y() >= floor) continue;
     const double depth = floor - p.y();
     p.y() = floor;
-    Eigen::Vector3d tangential = p - previous[i];
-    tangential.y() = 0.0;
-    const double slide = tangential.norm();
-    const double grip = contact.friction * depth;
-    p -= slide <= grip ? tangential : tangential * (grip / slide);
+    apply_contact_friction(p, previous[i], Eigen::Vector3d::UnitY(), depth, contact.friction);
   }
 }
 

@@ -20,6 +20,21 @@ struct ContactParams {
   double friction = 0.0;  ///< Coulomb coefficient
 };
 
+/// The positional Coulomb friction of every collider (Macklin et al. 2014,
+/// "Unified particle physics for real-time applications"): with `depth` the
+/// distance (m) the contact pushed p out along the unit normal n, a
+/// tangential displacement since `start` shorter than friction · depth is
+/// cancelled (static friction), a longer one shortened by friction · depth
+/// (kinetic friction).
+inline void apply_contact_friction(Eigen::Vector3d& p, const Eigen::Vector3d& start,
+                                   const Eigen::Vector3d& n, double depth, double friction) {
+  Eigen::Vector3d tangential = p - start;
+  tangential -= tangential.dot(n) * n;
+  const double slide = tangential.norm();
+  const double grip = friction * depth;
+  p -= slide <= grip ? tangential : Eigen::Vector3d(tangential * (grip / slide));
+}
+
 class Collider {
  public:
   virtual ~Collider() = default;
@@ -40,11 +55,8 @@ class PlaneCollider final : public Collider {
   explicit PlaneCollider(double height) : height_(height) {}
 
   /// Lifts every particle below height + offset onto it, then applies
-  /// friction to its tangential motion over the substep with the positional
-  /// model of Macklin et al. 2014, "Unified particle physics for real-time
-  /// applications" (its friction model): with d the penetration depth, a tangential
-  /// displacement below friction · d is cancelled (static friction), a longer
-  /// one is shortened by friction · d (kinetic friction).
+  /// friction to its tangential motion over the substep
+  /// (apply_contact_friction).
   void resolve(std::span<const Eigen::Vector3d> previous, std::span<Eigen::Vector3d> predicted,
                std::span<const double> inverse_masses, const ContactParams& contact) const override;
 

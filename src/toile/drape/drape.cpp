@@ -188,12 +188,8 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
     // The paper's explicit integrator is stable only below its step limit
     // (ClothSolver::explicit_time_step_limit), seam springs included: take
     // the substeps that keep it at half of that.
-    ClothModel with_seams = model;
-    for (const SeamPair& s : model.seams) {
-      with_seams.springs.push_back(make_spring(model, s.a, s.b, SpringKind::kSeam));
-    }
     const double limit =
-        ClothSolver(with_seams, settings.fabric, stepping).explicit_time_step_limit();
+        ClothSolver(with_seam_springs(model), settings.fabric, stepping).explicit_time_step_limit();
     stepping.substeps = std::max(stepping.substeps,
                                  static_cast<int>(std::ceil(stepping.time_step / (0.5 * limit))));
   }

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "toile/error.hpp"
+#include "toile/pattern/discretize.hpp"
 
 namespace toile {
 namespace {
@@ -32,24 +33,12 @@ PieceBox box_of(const Piece& piece) {
   return b;
 }
 
-// Points of a piece to check against the body: its outline and a grid
-// inside it (even–odd rule), `spacing_cm` apart.
-std::vector<Vec2> probe_points(const Piece& piece, const PieceBox& box, double spacing_cm) {
+// Points of a piece to check against the body: its outline and its
+// discretisation's nodes at `spacing_cm` (inside and on the outline).
+std::vector<Vec2> probe_points(const Piece& piece, double spacing_cm) {
   std::vector<Vec2> points = piece.outline;
-  for (double y = box.y0 + 0.5 * spacing_cm; y < box.y1; y += spacing_cm) {
-    for (double x = box.x0 + 0.5 * spacing_cm; x < box.x1; x += spacing_cm) {
-      bool inside = false;
-      for (std::size_t i = 0, j = piece.outline.size() - 1; i < piece.outline.size(); j = i++) {
-        const Vec2& a = piece.outline[i];
-        const Vec2& b = piece.outline[j];
-        if ((a.y() > y) != (b.y() > y) &&
-            x < a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
-          inside = !inside;
-        }
-      }
-      if (inside) points.emplace_back(x, y);
-    }
-  }
+  const std::vector<Vec2> nodes = discretize_piece(piece, spacing_cm).positions;
+  points.insert(points.end(), nodes.begin(), nodes.end());
   return points;
 }
 
@@ -269,7 +258,7 @@ BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
       w.radius = kCm * (arr.wrap_radius_cm > 0 ? arr.wrap_radius_cm : 8.0);
       w.top_y = kCm * box.y1;
       w.centre_x = box.centre_x();
-      const std::vector<Vec2> probes = probe_points(piece, box, 4.0);
+      const std::vector<Vec2> probes = probe_points(piece, 4.0);
       int tries = 0;
       for (; tries < kMaxGrowth && !clears_body(w, probes, collider); ++tries) {
         w.origin += kCm * w.along;  // off the armpit, down the arm,
@@ -284,7 +273,7 @@ BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
     const Vec3 offset = kCm * arr.offset_cm;
     const Eigen::Vector2d extent = torso_extent(
         lm, centre.x(), centre.z(), kCm * box.y0 + dy + offset.y(), kCm * box.y1 + dy + offset.y());
-    const std::vector<Vec2> probes = probe_points(piece, box, 4.0);
+    const std::vector<Vec2> probes = probe_points(piece, 4.0);
     TorsoWrap w{{centre.x(), centre.z()},
                 nullptr,
                 piece.side == PieceSide::kFront ? 1.0 : -1.0,

@@ -221,6 +221,7 @@ void ClothSolver::correct_lengths() {
 }
 
 void ClothSolver::close_captured_seams() {
+  if (settings_.seam_capture == 0.0) return;
   const double capture2 = settings_.seam_capture * settings_.seam_capture;
   auto& x = state_.positions;
   for (const SeamLink& s : seams_) {  // in order: pairs sharing a particle (corners) chain

@@ -32,6 +32,14 @@ class Welds {
 
 }  // namespace
 
+ClothModel with_seam_springs(const ClothModel& model) {
+  ClothModel with_seams = model;
+  for (const SeamPair& s : model.seams) {
+    with_seams.springs.push_back(make_spring(model, s.a, s.b, SpringKind::kSeam));
+  }
+  return with_seams;
+}
+
 double max_seam_gap(std::span<const Eigen::Vector3d> positions, std::span<const SeamPair> seams) {
   double gap = 0.0;
   for (const SeamPair& s : seams) gap = std::max(gap, (positions[s.b] - positions[s.a]).norm());
@@ -46,13 +54,9 @@ SewingReport sew(ClothModel& model, const FabricProperties& fabric, const Solver
         "sewing settings: steps per phase and the caps must be at least 1, the gap tolerance "
         "positive");
   }
-  ClothModel with_seams = model;
-  for (const SeamPair& s : model.seams) {
-    with_seams.springs.push_back(make_spring(model, s.a, s.b, SpringKind::kSeam));
-  }
   SolverSettings sewing_settings = settings;
   sewing_settings.drag = sewing.drag;
-  ClothSolver solver(with_seams, fabric, sewing_settings);
+  ClothSolver solver(with_seam_springs(model), fabric, sewing_settings);
   for (const Collider* c : colliders) solver.add_collider(*c);
 
   SewingReport report;

@@ -41,6 +41,10 @@ struct SewingReport {
   StepReport stop;              ///< the stability guard's report of the last step
 };
 
+/// `model` plus one seam spring (rest length 0) per seam pair: what the
+/// solver sews.
+ClothModel with_seam_springs(const ClothModel& model);
+
 /// Largest distance (m) between the particles of a seam pair; 0 without seams.
 double max_seam_gap(std::span<const Eigen::Vector3d> positions, std::span<const SeamPair> seams);
 
