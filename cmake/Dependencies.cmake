@@ -7,6 +7,8 @@ find_package(pugixml REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# The catalog's embedded database (catalog/); CMake's FindSQLite3 module.
+find_package(SQLite3 REQUIRED)
 
 # Debian's split OpenCV -dev packages (core, imgproc, imgcodecs) ship no CMake
 # config; only the monolithic libopencv-dev does, and it pulls in ~200 packages.

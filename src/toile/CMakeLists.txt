@@ -42,3 +42,6 @@ target_link_libraries(toile_core PUBLIC Eigen3::Eigen)
 
 # drape/ sits on everything above.
 include(${CMAKE_CURRENT_SOURCE_DIR}/drape/sources.cmake)
+
+# catalog/ stands alone beside drape/ (DESIGN.md).
+include(${CMAKE_CURRENT_SOURCE_DIR}/catalog/sources.cmake)
