@@ -33,6 +33,7 @@ include(cmake/Dependencies.cmake)
 
 add_subdirectory(src/toile)
 add_subdirectory(src/cli)
+add_subdirectory(src/studio)
 
 if(TOILE_BUILD_TESTS)
   enable_testing()

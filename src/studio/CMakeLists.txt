@@ -1,0 +1,31 @@
+# toile-studio: the Qt 6 desktop app on top of the core library. The GUI-free
+# logic (document edits, mesh drags, preview rendering, snapping) and the
+# widgets live in toile_studio_lib so that the QTest tests link them; the
+# executable is main.cpp alone.
+find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Concurrent Test)
+
+add_library(toile_studio_lib STATIC
+  asset_library.cpp
+  bars.cpp
+  control_box.cpp
+  document_edits.cpp
+  fabric_window.cpp
+  image_convert.cpp
+  main_window.cpp
+  mesh_edit.cpp
+  preview.cpp
+  recovery.cpp
+  render_service.cpp
+  snap_region.cpp
+  studio_document.cpp
+  theme.cpp
+  work_view.cpp
+)
+set_target_properties(toile_studio_lib PROPERTIES AUTOMOC ON)
+target_include_directories(toile_studio_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(toile_studio_lib
+  PUBLIC toile::core Qt6::Widgets Qt6::Concurrent
+  PRIVATE toile_warnings)
+
+add_executable(toile-studio main.cpp)
+target_link_libraries(toile-studio PRIVATE toile_studio_lib toile_warnings)

@@ -1,0 +1,49 @@
+#include "studio/image_convert.hpp"
+
+#include <algorithm>
+
+#include <opencv2/imgproc.hpp>
+
+namespace toile::studio {
+
+QImage to_qimage(const cv::Mat& bgr) {
+  CV_Assert(bgr.type() == CV_8UC3);
+  QImage out(bgr.cols, bgr.rows, QImage::Format_RGB888);
+  for (int y = 0; y < bgr.rows; ++y) {
+    cv::Mat row(1, bgr.cols, CV_8UC3, out.scanLine(y));
+    cv::cvtColor(bgr.row(y), row, cv::COLOR_BGR2RGB);
+  }
+  return out;
+}
+
+cv::Mat to_mat(const QImage& image) {
+  const QImage rgb = image.convertToFormat(QImage::Format_RGB888);
+  cv::Mat out(rgb.height(), rgb.width(), CV_8UC3);
+  for (int y = 0; y < rgb.height(); ++y) {
+    const cv::Mat row(1, rgb.width(), CV_8UC3, const_cast<uchar*>(rgb.constScanLine(y)));
+    cv::Mat dst = out.row(y);
+    cv::cvtColor(row, dst, cv::COLOR_RGB2BGR);
+  }
+  return out;
+}
+
+std::vector<QImage> image_pyramid(const cv::Mat& bgr, int min_side) {
+  std::vector<QImage> levels{to_qimage(bgr)};
+  cv::Mat level = bgr;
+  while (std::min(level.cols, level.rows) / 2 >= min_side) {
+    cv::Mat half;
+    cv::resize(level, half, cv::Size(level.cols / 2, level.rows / 2), 0, 0, cv::INTER_AREA);
+    levels.push_back(to_qimage(half));
+    level = half;
+  }
+  return levels;
+}
+
+QImage thumbnail(const cv::Mat& bgr, int side) {
+  const double s = std::min(1.0, static_cast<double>(side) / std::max(bgr.cols, bgr.rows));
+  cv::Mat small = bgr;
+  if (s < 1.0) cv::resize(bgr, small, cv::Size(), s, s, cv::INTER_AREA);
+  return to_qimage(small);
+}
+
+}  // namespace toile::studio

@@ -1,0 +1,24 @@
+#pragma once
+// Between OpenCV's 8-bit BGR matrices (the core) and Qt's images (the views).
+
+#include <vector>
+
+#include <QImage>
+#include <opencv2/core.hpp>
+
+namespace toile::studio {
+
+/// A deep copy of an 8-bit BGR matrix as a QImage (RGB888).
+QImage to_qimage(const cv::Mat& bgr);
+
+/// A QImage as an 8-bit BGR matrix (deep copy).
+cv::Mat to_mat(const QImage& image);
+
+/// An image and its halvings down to `min_side`, for drawing a large image
+/// at any zoom without rescaling all of it on every paint.
+std::vector<QImage> image_pyramid(const cv::Mat& bgr, int min_side = 256);
+
+/// A thumbnail of at most `side` pixels a side.
+QImage thumbnail(const cv::Mat& bgr, int side);
+
+}  // namespace toile::studio

@@ -1,0 +1,77 @@
+// toile-studio [DOC.xml] [--screenshot OUT.png]: the desktop app. Without a
+// document it opens the library's sample; with --screenshot it writes a PNG
+// of the whole window once the mapping is shown, then exits.
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include <QApplication>
+
+#include "studio/bars.hpp"
+#include "studio/main_window.hpp"
+#include "studio/theme.hpp"
+
+namespace {
+
+int usage(const char* message) {
+  std::fprintf(stderr,
+               "toile-studio: %s\nusage: toile-studio [DOC.xml] [--screenshot OUT.png] "
+               "[--size WIDTHxHEIGHT]\n",
+               message);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("toile-studio");
+  QApplication::setOrganizationName("toile");
+  toile::studio::theme::apply(app);
+
+  std::string document, screenshot;
+  int width = 1600, height = 1000;
+  const QStringList args = QApplication::arguments();
+  for (int i = 1; i < args.size(); ++i) {
+    const QString a = args[i];
+    if (a == "--screenshot" || a == "--size") {
+      if (i + 1 >= args.size()) return usage("missing value after an option");
+      const QString v = args[++i];
+      if (a == "--screenshot") {
+        screenshot = v.toStdString();
+      } else if (std::sscanf(v.toUtf8().constData(), "%dx%d", &width, &height) != 2 ||
+                 width < 640 || height < 480 || width > 8000 || height > 8000) {
+        return usage("--size: expected WIDTHxHEIGHT, at least 640x480");
+      }
+    } else if (a == "--help" || a == "-h") {
+      usage("the 2.5D mapping studio");
+      return 0;
+    } else if (a.startsWith("-")) {
+      return usage(("unknown option " + a.toStdString()).c_str());
+    } else if (document.empty()) {
+      document = a.toStdString();
+    } else {
+      return usage("give at most one document");
+    }
+  }
+
+  toile::studio::StudioOptions options;
+  // A screenshot run is not a session the user recovers into.
+  options.offer_recovery = screenshot.empty();
+  options.modal_errors = screenshot.empty();
+  toile::studio::MainWindow window(options);
+  window.resize(width, height);
+  if (!document.empty()) {
+    window.open_document(document);
+  } else {
+    const auto& photos = window.style_bar()->photos();
+    if (!photos.empty()) window.open_photo(photos.front());
+  }
+  if (!screenshot.empty()) {
+    window.screenshot_when_ready(screenshot);
+  }
+  window.show();
+  return app.exec();
+}

@@ -1,0 +1,132 @@
+#pragma once
+// The studio's main window: the paper's 2.5D mapping screen (toolbar,
+// Style, Fabric and Color bars, control box, fabric window, work window),
+// document commands, autosave and recovery, and the screenshot mode.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include <QMainWindow>
+#include <QTimer>
+
+#include "studio/asset_library.hpp"
+#include "studio/recovery.hpp"
+#include "studio/render_service.hpp"
+#include "studio/studio_document.hpp"
+
+class QAction;
+class QLabel;
+class QMenu;
+class QProgressBar;
+
+namespace toile::studio {
+
+class WorkView;
+class ControlBox;
+class FabricWindow;
+class StyleBar;
+class FabricBar;
+class ColorBar;
+
+struct StudioOptions {
+  std::filesystem::path library_dir;   ///< default_library_dir() when empty
+  std::filesystem::path recovery_dir;  ///< default_recovery_dir() when empty
+  bool offer_recovery = true;          ///< ask about documents left by a crash at start
+  bool modal_errors = true;            ///< errors in message boxes (tests: status bar only)
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(const StudioOptions& options = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  StudioDocument& document() { return doc_; }
+  RenderService& renderer() { return render_; }
+  WorkView* work_view() { return view_; }
+  ControlBox* control_box() { return control_; }
+  FabricBar* fabric_bar() { return fabric_bar_; }
+  StyleBar* style_bar() { return style_bar_; }
+  RecoveryStore& recovery() { return recovery_; }
+
+  /// Opens a mapping document off the GUI thread; `loaded` follows. Errors
+  /// are shown, and the current document stays.
+  void open_document(const std::filesystem::path& file);
+  /// Starts an untitled document on a photo (no regions).
+  void new_document(const std::filesystem::path& photo);
+  /// Opens the document of a library photo, or starts one.
+  void open_photo(const PhotoAsset& photo);
+  /// Saves to `file`; returns false (and shows why) when it fails.
+  bool save_to(const std::filesystem::path& file);
+  /// Renders at full resolution and writes a PNG or JPEG, off the GUI thread.
+  void export_to(const std::filesystem::path& file);
+  /// Whether an open, export or snap is running.
+  bool busy() const { return jobs_ > 0; }
+
+  /// Writes a PNG of the whole window once the document is loaded and its
+  /// full-resolution mapping shown, then quits the application (exit code 0,
+  /// or 1 when it failed).
+  void screenshot_when_ready(const std::filesystem::path& png);
+
+  /// Shows an error: a message box, or the status bar in tests.
+  void show_error(const QString& title, const QString& text);
+
+ signals:
+  /// A document was opened or started.
+  void loaded();
+  /// An export finished (`ok` false: it failed).
+  void exported(bool ok);
+  /// A snap finished.
+  void snapped(bool ok);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void build_actions();
+  void build_docks();
+  void request_render(bool preview, const MappingDocument& doc);
+  void on_rendered(const RenderResult& result);
+  void update_title();
+  void add_recent(const std::filesystem::path& file);
+  void rebuild_recent_menu();
+  bool confirm_discard();
+  void offer_recovery();
+  void autosave();
+  void pick_fabric(const FabricAsset& fabric);
+  void pick_color(const QColor& color);
+  void snap_rect(const QRectF& rect);
+  void snap_selected();
+  void try_screenshot();
+  // Runs `work` off the GUI thread, then `done` on it, with the busy
+  // indicator shown meanwhile.
+  template <typename T, typename Work, typename Done>
+  void run_job(const QString& what, Work work, Done done);
+
+  StudioOptions options_;
+  StudioDocument doc_;
+  RenderService render_;
+  std::unique_ptr<AssetLibrary> library_;
+  RecoveryStore recovery_;
+  QTimer autosave_timer_;
+  int jobs_ = 0;
+
+  WorkView* view_ = nullptr;
+  ControlBox* control_ = nullptr;
+  FabricWindow* fabric_window_ = nullptr;
+  StyleBar* style_bar_ = nullptr;
+  FabricBar* fabric_bar_ = nullptr;
+  ColorBar* color_bar_ = nullptr;
+  QLabel *render_label_ = nullptr, *cursor_label_ = nullptr, *zoom_label_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QAction *undo_ = nullptr, *redo_ = nullptr;
+
+  std::uint64_t last_requested_ = 0;
+  std::optional<std::filesystem::path> screenshot_;
+  bool loaded_once_ = false;
+};
+
+}  // namespace toile::studio
