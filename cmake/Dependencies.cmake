@@ -28,3 +28,6 @@ find_package(assimp CONFIG REQUIRED)
 # Offscreen rendering (render/): glvnd's libOpenGL and libEGL, with Mesa's
 # EGL and llvmpipe behind them where there is no GPU.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+
+# The desktop app (src/studio) and its QTest tests; Debian's qt6-base-dev.
+find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Concurrent Test)

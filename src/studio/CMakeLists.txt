@@ -1,9 +1,7 @@
 # toile-studio: the Qt 6 desktop app on top of the core library. The GUI-free
 # logic (document edits, mesh drags, preview rendering, snapping) and the
 # widgets live in toile_studio_lib so that the QTest tests link them; the
-# executable is main.cpp alone.
-find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Concurrent Test)
-
+# executable is main.cpp alone (Qt 6 is found in cmake/Dependencies.cmake).
 add_library(toile_studio_lib STATIC
   asset_library.cpp
   bars.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <QPainter>
+#include <opencv2/imgproc.hpp>
 
 #include "studio/image_convert.hpp"
 #include "studio/studio_document.hpp"
@@ -21,10 +22,22 @@ cv::Mat source_plane_image(const RegionSpec& region, const FabricImage* fabric,
     const cv::Vec3b c = region.color.value_or(cv::Vec3b(128, 128, 128));
     return cv::Mat(size, CV_8UC3, cv::Scalar(c[0], c[1], c[2]));
   }
-  const cv::Matx23d m = placement_transform(region.placement, cv::Point2d(b.x, b.y),
-                                            fabric->texels_per_cm_x, fabric->texels_per_cm_y);
+  // Where the window shows less than a pixel per texel, the fabric is
+  // averaged down first, so that a plaid reads as a plaid and not as aliased
+  // stripes.
+  const double texels_per_px =
+      fabric->texels_per_cm_x / (region.placement.px_per_cm * px_per_photo_px);
+  cv::Mat src = fabric->bgr;
+  double tx = fabric->texels_per_cm_x, ty = fabric->texels_per_cm_y;
+  if (texels_per_px > 1.0) {
+    const cv::Size small(std::max(1, static_cast<int>(std::lround(src.cols / texels_per_px))),
+                         std::max(1, static_cast<int>(std::lround(src.rows / texels_per_px))));
+    tx *= static_cast<double>(small.width) / src.cols;
+    ty *= static_cast<double>(small.height) / src.rows;
+    cv::resize(fabric->bgr, src, small, 0, 0, cv::INTER_AREA);
+  }
+  const cv::Matx23d m = placement_transform(region.placement, cv::Point2d(b.x, b.y), tx, ty);
   cv::Mat out(size, CV_8UC3);
-  const cv::Mat& src = fabric->bgr;
   for (int y = 0; y < size.height; ++y) {
     auto* row = out.ptr<cv::Vec3b>(y);
     const double py = b.y + (y + 0.5) / px_per_photo_px;

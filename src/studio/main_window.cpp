@@ -35,7 +35,6 @@ namespace fs = std::filesystem;
 namespace toile::studio {
 namespace {
 
-constexpr int kAutosaveDelayMs = 3000;
 constexpr int kMaxRecent = 8;
 
 QString q(const fs::path& p) {
@@ -115,9 +114,11 @@ MainWindow::MainWindow(const StudioOptions& options, QWidget* parent)
   build_docks();
   build_actions();
 
-  connect(&doc_, &StudioDocument::changed, this, [this] {
-    request_render(false, doc_.doc());
-    if (doc_.modified()) autosave_timer_.start(kAutosaveDelayMs);
+  connect(&doc_, &StudioDocument::changed, this, [this] { request_render(false, doc_.doc()); });
+  // The undo stack's index moves after the edit's changed(): only then does
+  // modified() tell.
+  connect(doc_.undo_stack(), &QUndoStack::indexChanged, this, [this] {
+    if (doc_.modified()) autosave_timer_.start(options_.autosave_delay_ms);
   });
   connect(&doc_, &StudioDocument::title_changed, this, &MainWindow::update_title);
   connect(&doc_, &StudioDocument::reloaded, this, [this] { render_.set_photo(doc_.photo()); });
@@ -164,7 +165,8 @@ void MainWindow::build_docks() {
   scroll->setWidget(control_);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setMinimumWidth(300);
+  scroll->setMinimumWidth(330);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   QDockWidget* control_dock = dock(tr("Control box"), scroll, Qt::RightDockWidgetArea, "control");
   connect(control_, &ControlBox::falloff_changed, view_, &WorkView::set_falloff);
 
@@ -330,7 +332,7 @@ void MainWindow::build_actions() {
 
 void MainWindow::update_title() {
   const QString name = doc_.file().empty() ? tr("Untitled") : q(doc_.file().filename());
-  setWindowTitle(QString("%1%2 — Toile Studio").arg(name, doc_.modified() ? "*" : ""));
+  setWindowTitle(QString("%1[*] — Toile Studio").arg(name));
   setWindowModified(doc_.modified());
 }
 

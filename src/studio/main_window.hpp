@@ -34,6 +34,7 @@ struct StudioOptions {
   std::filesystem::path recovery_dir;  ///< default_recovery_dir() when empty
   bool offer_recovery = true;          ///< ask about documents left by a crash at start
   bool modal_errors = true;            ///< errors in message boxes (tests: status bar only)
+  int autosave_delay_ms = 3000;        ///< from the last edit to the recovery file
 };
 
 class MainWindow : public QMainWindow {
@@ -48,6 +49,7 @@ class MainWindow : public QMainWindow {
   WorkView* work_view() { return view_; }
   ControlBox* control_box() { return control_; }
   FabricBar* fabric_bar() { return fabric_bar_; }
+  ColorBar* color_bar() { return color_bar_; }
   StyleBar* style_bar() { return style_bar_; }
   RecoveryStore& recovery() { return recovery_; }
 
