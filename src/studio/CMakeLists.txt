@@ -22,7 +22,7 @@ add_library(toile_studio_lib STATIC
 set_target_properties(toile_studio_lib PROPERTIES AUTOMOC ON)
 target_include_directories(toile_studio_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(toile_studio_lib
-  PUBLIC toile::core Qt6::Widgets Qt6::Concurrent
+  PUBLIC toile::core toile_catalog Qt6::Widgets Qt6::Concurrent
   PRIVATE toile_warnings)
 
 add_executable(toile-studio main.cpp)

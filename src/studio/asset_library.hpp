@@ -1,7 +1,7 @@
 #pragma once
-// Where the Style and Fabric bars find model photos and fabrics. The bars see
-// only this interface; the folder library below is what the studio uses
-// until the catalog (src/toile/catalog) is available to it.
+// Where the Style and Fabric bars find model photos and fabrics: the catalog
+// (src/toile/catalog). The bars see only this interface, so tests and other
+// sources of assets can stand in for it.
 
 #include <filesystem>
 #include <memory>
@@ -45,14 +45,16 @@ class AssetLibrary {
 /// Largest side of the bars' thumbnails, pixels.
 inline constexpr int kThumbnailSide = 160;
 
-/// A library in a folder: `photos/`, `fabrics/` (image files) and
-/// `documents/` (one mapping document per photo, named after it), plus the
-/// built-in procedural fabrics. A new library gets the built-in sample photo
-/// and its document. Throws OutputError when the folder cannot be written.
-std::unique_ptr<AssetLibrary> open_folder_library(const std::filesystem::path& dir);
+/// The catalog in `dir` as the bars' library: its photos, and its fabrics
+/// that have an image or a procedural spec (physical presets without one
+/// are for draping). The studio keeps one mapping document per photo in
+/// `dir/studio/`, named after the photo. On its first use by the studio the
+/// catalog gets the built-in sample photo (with its document) and a few
+/// procedural colourways. Throws InputError or OutputError as open_catalog.
+std::unique_ptr<AssetLibrary> open_catalog_library(const std::filesystem::path& dir);
 
-/// The library folder when none is given: $TOILE_STUDIO_LIBRARY, else
-/// the studio's data folder (QStandardPaths::AppDataLocation) / "library".
+/// The catalog folder when none is given: $TOILE_STUDIO_LIBRARY, else the
+/// catalog's own default (catalog::default_catalog_dir(): $TOILE_CATALOG, …).
 std::filesystem::path default_library_dir();
 
 /// A thumbnail of a fabric: a few repeats tiled, `side` pixels square.

@@ -91,8 +91,8 @@ MainWindow::MainWindow(const StudioOptions& options, QWidget* parent)
       recovery_(options.recovery_dir.empty() ? default_recovery_dir() : options.recovery_dir,
                 QCoreApplication::applicationPid()) {
   setWindowIcon(theme::icon("mesh"));
-  library_ = open_folder_library(options.library_dir.empty() ? default_library_dir()
-                                                             : options.library_dir);
+  library_ = open_catalog_library(options.library_dir.empty() ? default_library_dir()
+                                                              : options.library_dir);
   view_ = new WorkView(&doc_, this);
   setCentralWidget(view_);
   setDockOptions(AnimatedDocks | AllowNestedDocks);
