@@ -27,6 +27,7 @@ Runner add_map_command(CLI::App& app);
 Runner add_demo_command(CLI::App& app);
 Runner add_pattern_command(CLI::App& app);
 Runner add_drape_command(CLI::App& app);
+Runner add_catalog_command(CLI::App& app);
 
 /// The built-in garment `toile drape` drapes without --pattern.
 inline constexpr std::string_view kDefaultDrapeGarment = "sleeveless_dress";
@@ -36,6 +37,7 @@ struct DrapeJob {
   std::string body, avatar, landmarks;  ///< no body file: the avatar (default size)
   ImportOptions import_options;
   std::string pattern, garment, fabric;  ///< no pattern: the built-in sample `garment`
+  std::string catalog;  ///< for style:/fabric: references; empty: the default catalog
   double grid_cm = 2.0;
   PlacementMode placement = PlacementMode::kPattern;
   Integrator integrator = Integrator::kXpbd;

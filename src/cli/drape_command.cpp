@@ -13,6 +13,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "cli/catalog_refs.hpp"
 #include "cli/commands.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/drape/drape_output.hpp"
@@ -82,7 +83,8 @@ Garment choose_garment(const DrapeJob& job, std::vector<std::string>& notes) {
     return make_sample_garment(job.garment.empty() ? std::string(kDefaultDrapeGarment)
                                                    : job.garment);
   }
-  PatternFile file = load_pattern_file(job.pattern);
+  PatternFile file =
+      load_pattern_file(catalog_file(job.pattern, catalog::Kind::kStyle, job.catalog));
   std::vector<Garment>& garments = file.pattern.garments;
   if (job.garment.empty()) {
     if (garments.size() > 1) {
@@ -143,7 +145,7 @@ int run_drape(const DrapeJob& job) {
   const std::string fabric = !job.fabric.empty()       ? job.fabric
                              : !garment.fabric.empty() ? garment.fabric
                                                        : std::string("cotton_shirting");
-  settings.fabric = fabric_preset(fabric);
+  settings.fabric = drape_fabric(fabric, job.catalog);
 
   const DrapeBody body =
       job.body.empty() ? avatar_body(job.avatar.empty() ? kDefaultAvatarSize : job.avatar)
@@ -215,12 +217,15 @@ Runner add_drape_command(CLI::App& app) {
       ->default_str("auto");
   cmd->add_option("--landmarks", job->landmarks, "Landmark side file overriding found landmarks")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--pattern", job->pattern, "Pattern file (.cloth or .json)")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--pattern", job->pattern, "Pattern file (.cloth or .json), or style:NAME")
+      ->check(existing_file_or_item_ref());
   cmd->add_option("--garment", job->garment,
                   "Garment by name: in --pattern, or a built-in sample (" +
                       std::string(kDefaultDrapeGarment) + " by default)");
-  cmd->add_option("--fabric", job->fabric, "Fabric preset (the garment's, or cotton_shirting)");
+  cmd->add_option("--fabric", job->fabric,
+                  "Fabric preset, or fabric:NAME from the catalog (the garment's, or "
+                  "cotton_shirting)");
+  add_catalog_option(*cmd, job->catalog);
   cmd->add_option("--grid", job->grid_cm, "Particle spacing (cm)")
       ->check(CLI::Range(0.25, 10.0))
       ->capture_default_str();

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   add(toile::cli::add_demo_command);
   add(toile::cli::add_pattern_command);
   add(toile::cli::add_drape_command);
+  add(toile::cli::add_catalog_command);
 
   try {
     app.parse(argc, argv);

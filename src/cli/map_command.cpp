@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "cli/catalog_refs.hpp"
 #include "cli/commands.hpp"
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
@@ -34,6 +35,7 @@ struct MapOptions {
   float strength = 1.0f, gloss = 0.0f, feather = 0.8f;
   std::optional<double> px_per_cm, px_per_repeat, fabric_ppcm;
   double rotation = 0.0;
+  std::string catalog;
 };
 
 Polygon parse_region(const std::string& text) {
@@ -67,6 +69,7 @@ std::pair<int, int> parse_mesh_size(const std::string& text) {
 }
 
 std::string relative_to(const fs::path& target, const fs::path& doc) {
+  if (catalog::parse_item_ref(target.string())) return target.string();  // photo:, fabric:
   const fs::path base = fs::absolute(doc).parent_path();
   return fs::relative(fs::absolute(target), base).generic_string();
 }
@@ -159,16 +162,18 @@ int run_map(const MapOptions& o) {
       throw UsageError("--fabric and --region apply only without a document");
     }
     doc_name = o.document;
-    doc = load_mapping_document(o.document);
+    const fs::path file = catalog_file(o.document, catalog::Kind::kDocument, o.catalog);
+    doc = load_mapping_document(file);
     validate_mapping_document(doc, doc_name);
-    const fs::path base = fs::path(o.document).parent_path();
+    const fs::path base = file.parent_path();
+    const MappingDocument inputs = resolve_catalog_refs(doc, o.catalog);
     try {
-      photo = load_image(base / doc.photo_href);
+      photo = load_image(base / inputs.photo_href);
     } catch (const InputError& e) {
       throw InputError(doc_name + ": photo: " + e.what());
     }
     try {
-      fabrics = load_fabrics(doc, base);
+      fabrics = load_fabrics(inputs, base);
     } catch (const InputError& e) {
       throw InputError(doc_name + ": " + e.what());
     }
@@ -177,11 +182,11 @@ int run_map(const MapOptions& o) {
       throw UsageError("--photo needs --fabric and --region");
     }
     document_from_options(o, 1000, {});  // checks the options before any file is read
-    photo = load_image(o.photo);
+    photo = load_image(catalog_file(o.photo, catalog::Kind::kPhoto, o.catalog));
     doc = document_from_options(o, photo.rows, {});
     doc_name = "command line";
     validate_mapping_document(doc, doc_name);
-    fabrics = load_fabrics(doc, {});
+    fabrics = load_fabrics(resolve_catalog_refs(doc, o.catalog), {});
     apply_px_per_repeat(o, fabrics, doc);
   }
 
@@ -226,16 +231,16 @@ Runner add_map_command(CLI::App& app) {
   auto o = std::make_shared<MapOptions>();
   CLI::App* cmd = app.add_subcommand(
       "map", "Map a fabric onto a photo: render a mapping document, or one region given here");
-  cmd->add_option("document", o->document, "Mapping document (XML) to render");
+  cmd->add_option("document", o->document, "Mapping document (XML, or document:NAME) to render");
   cmd->add_option("-o,--output", o->output, "Output image (.png, .jpg, .tif, .bmp, .webp)")
       ->required();
   cmd->add_option("--report", o->report,
                   "Write a JSON report: width, height, regions, mapped_pixels, seconds");
   auto* grp = cmd->add_option_group("One region without a document");
-  grp->add_option("--photo", o->photo, "Model photo");
+  grp->add_option("--photo", o->photo, "Model photo (a file or photo:NAME)");
   grp->add_option("--fabric", o->fabric,
-                  "Fabric image file, procedural:NAME[:key=value,…] (plaid, stripes, twill, "
-                  "dots), or color:#rrggbb");
+                  "Fabric image file, fabric:NAME from the catalog, procedural:NAME[:key=value,…] "
+                  "(plaid, stripes, twill, dots), or color:#rrggbb");
   grp->add_option("--region", o->region, "Region outline in photo pixels: \"x,y x,y x,y …\"");
   grp->add_option("--mesh", o->mesh, "Control mesh ROWSxCOLS over the region's bounds")
       ->capture_default_str();
@@ -269,6 +274,7 @@ Runner add_map_command(CLI::App& app) {
       ->check(CLI::IsMember({"linear", "monotone-cubic"}))
       ->capture_default_str();
   grp->add_option("--save-doc", o->save_doc, "Also write the document used");
+  add_catalog_option(*cmd, o->catalog);
   return [o] { return run_map(*o); };
 }
 
