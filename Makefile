@@ -1,5 +1,5 @@
 # The README's two commands: `make demo` and `make test`.
-.PHONY: demo test setup build release asan bench format clean
+.PHONY: demo test studio setup build release asan bench format clean
 
 setup:
 	@bash scripts/setup-debian
@@ -20,6 +20,12 @@ asan: setup
 # built-in dress on the built-in avatar; results go to out/demo/.
 demo: release
 	@./build/release/src/cli/toile demo -o out/demo
+
+# Builds the desktop app (release) and starts it; DOC=look.xml opens a document.
+studio: setup
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release --target toile-studio
+	@./build/release/src/studio/toile-studio $(DOC)
 
 # Every test through CTest, then the same tests under ASan+UBSan but those
 # labelled slow (the dozen whole drapes of drape_matrix_tests).

@@ -24,6 +24,7 @@
 #include "studio/control_box.hpp"
 #include "studio/document_edits.hpp"
 #include "studio/fabric_window.hpp"
+#include "studio/preview.hpp"
 #include "studio/snap_region.hpp"
 #include "studio/theme.hpp"
 #include "studio/work_view.hpp"
@@ -127,8 +128,12 @@ MainWindow::MainWindow(const StudioOptions& options, QWidget* parent)
           [this](const MappingDocument& live) { request_render(true, live); });
   connect(view_, &WorkView::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
-  connect(view_, &WorkView::zoom_changed, this,
-          [this](double z) { zoom_label_->setText(QString("%1%").arg(z * 100, 0, 'f', 0)); });
+  connect(view_, &WorkView::zoom_changed, this, [this](double z) {
+    zoom_label_->setText(QString("%1%").arg(z * 100, 0, 'f', 0));
+    // Drags render at the resolution the view shows.
+    render_.set_preview_scale(
+        preview_scale_for_view(doc_.photo().size(), z * view_->devicePixelRatioF()));
+  });
   connect(view_, &WorkView::cursor_moved, this, [this](QPointF p) {
     cursor_label_->setText(QString("%1, %2 px").arg(p.x(), 0, 'f', 0).arg(p.y(), 0, 'f', 0));
   });

@@ -12,6 +12,12 @@ double preview_scale(cv::Size photo, double max_pixels) {
   return pixels <= max_pixels ? 1.0 : std::sqrt(max_pixels / pixels);
 }
 
+double preview_scale_for_view(cv::Size photo, double screen_px_per_photo_px, double max_pixels) {
+  const double cap = preview_scale(photo, max_pixels);
+  if (!(screen_px_per_photo_px > 0)) return cap;
+  return std::min(cap, std::exp2(std::ceil(std::log2(screen_px_per_photo_px))));
+}
+
 namespace {
 void scale_points(std::vector<cv::Point2f>& points, float s) {
   for (cv::Point2f& p : points) p *= s;

@@ -20,6 +20,13 @@ inline constexpr double kPreviewPixels = 2.1e6;
 /// The factor (≤ 1) that brings `photo` down to at most `max_pixels` pixels.
 double preview_scale(cv::Size photo, double max_pixels = kPreviewPixels);
 
+/// The preview's factor for a view that shows `screen_px_per_photo_px`
+/// screen pixels per photo pixel: screen resolution, rounded up to a power
+/// of two (so zooming a little does not remake the preview photo), at most
+/// preview_scale(photo, max_pixels) and 1.
+double preview_scale_for_view(cv::Size photo, double screen_px_per_photo_px,
+                              double max_pixels = kPreviewPixels);
+
 /// `region` on a photo scaled by `s`: outline, holes, meshes and feather
 /// scaled, and the fabric's scale (photo pixels per cm) with them, so the
 /// fabric covers the same part of the garment.

@@ -31,9 +31,10 @@ void RenderService::set_photo(const cv::Mat& photo) {
 
 std::uint64_t RenderService::request(const std::vector<RegionSpec>& regions,
                                      const FabricSet& fabrics, bool preview) {
-  const bool small = preview_scale(photo_.size()) >= 1.0;
-  Lane& lane = preview && !small ? preview_lane_ : full_lane_;
-  lane.pending = Job{++generation_, regions, fabrics, photo_serial_, photo_.cols};
+  const bool use_preview = preview && preview_scale_ < 1.0;
+  Lane& lane = use_preview ? preview_lane_ : full_lane_;
+  lane.pending = Job{++generation_, regions,     fabrics,
+                     photo_serial_, photo_.cols, use_preview ? preview_scale_ : 1.0};
   if (!lane.watcher.isRunning()) start(lane);
   return generation_;
 }
@@ -57,11 +58,11 @@ void RenderService::wait_idle() {
 void RenderService::start(Lane& lane) {
   Job job = std::move(*lane.pending);
   lane.pending.reset();
-  if (lane.renderer_serial != job.photo_serial || !lane.renderer) {
+  if (!lane.renderer || lane.renderer_serial != job.photo_serial ||
+      lane.renderer->scale() != job.scale) {
     // Made here, on the GUI thread, while the lane is idle, so that the
     // job never shares the renderer.
-    lane.renderer = std::make_unique<PreviewRenderer>(
-        photo_, lane.preview ? preview_scale(photo_.size()) : 1.0);
+    lane.renderer = std::make_unique<PreviewRenderer>(photo_, job.scale);
     lane.renderer_serial = job.photo_serial;
   }
   lane.watcher.setFuture(

@@ -38,10 +38,13 @@ class RenderService : public QObject {
 
   /// The photo the next requests render on (8-bit BGR, full resolution).
   void set_photo(const cv::Mat& photo);
+  /// The preview's scale (preview_scale_for_view); 1 renders previews at
+  /// full resolution.
+  void set_preview_scale(double scale) { preview_scale_ = scale; }
 
-  /// Renders `regions` with `fabrics`: at preview resolution when
-  /// `preview` (and the photo is larger than the preview), else at full
-  /// resolution. Returns the request's generation.
+  /// Renders `regions` with `fabrics`: at the preview's scale when
+  /// `preview` (and that is below 1), else at full resolution. Returns the
+  /// request's generation.
   std::uint64_t request(const std::vector<RegionSpec>& regions, const FabricSet& fabrics,
                         bool preview);
 
@@ -61,6 +64,7 @@ class RenderService : public QObject {
     FabricSet fabrics;
     std::uint64_t photo_serial;
     int photo_cols;
+    double scale;
   };
   struct Lane {
     bool preview = false;
@@ -74,6 +78,7 @@ class RenderService : public QObject {
 
   cv::Mat photo_;
   std::uint64_t photo_serial_ = 0;
+  double preview_scale_ = 1.0;
   std::uint64_t generation_ = 0;
   Lane preview_lane_, full_lane_;
 };

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <QMessageBox>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -20,6 +22,7 @@
 #include "studio/control_box.hpp"
 #include "studio/document_edits.hpp"
 #include "studio/main_window.hpp"
+#include "studio/recovery.hpp"
 #include "studio/work_view.hpp"
 #include "test_util.hpp"
 #include "toile/image/image_io.hpp"
@@ -360,6 +363,79 @@ class StudioGuiTest : public QObject {
     cv::absdiff(img, doc().photo(), diff);
     QVERIFY(cv::mean(diff(cv::Rect(330, 400, 120, 200)))[0] > 10.0);
     QVERIFY(cv::mean(diff(cv::Rect(20, 20, 100, 100)))[0] < 3.0);  // JPEG noise only
+  }
+
+  void dropped_image_becomes_a_catalog_fabric() {
+    draw_region();
+    FabricBar* bar = window_->fabric_bar();
+    const std::size_t before = bar->fabrics().size();
+    const fs::path denim = tmp_->path() / "selvedge.png";
+    cv::Mat img(64, 64, CV_8UC3, cv::Scalar(120, 60, 30));
+    cv::line(img, {0, 0}, {63, 63}, cv::Scalar(200, 180, 160), 3);
+    save_image(denim, img);
+    bar->add_files({QString::fromStdString(denim.string())});
+    QCOMPARE(bar->fabrics().size(), before + 1);
+    const FabricAsset& added = bar->fabrics().back();
+    QCOMPARE(added.name, std::string("selvedge"));
+    // The catalog keeps its own copy of the file, with the same pixels.
+    QVERIFY(fs::path(added.ref.href) != denim);
+    cv::Mat diff;
+    cv::absdiff(load_image(added.ref.href), img, diff);
+    QCOMPARE(cv::countNonZero(diff.reshape(1)), 0);
+    bar->pick(static_cast<int>(bar->fabrics().size()) - 1);
+    QCOMPARE(doc().doc().find_fabric(doc().doc().regions[0].fabric_id)->href, added.ref.href);
+    // A file that is not an image is refused with a message, nothing added.
+    const fs::path junk = tmp_->path() / "junk.png";
+    std::ofstream(junk) << "not an image";
+    bar->add_files({QString::fromStdString(junk.string())});
+    QCOMPARE(bar->fabrics().size(), before + 1);
+    QVERIFY(window_->statusBar()->currentMessage().contains("junk.png"));
+  }
+
+  void snap_tool_outlines_the_dress() {
+    view()->set_tool(Tool::kSnap);
+    QSignalSpy snapped(window_.get(), &MainWindow::snapped);
+    drag(at({190, 220}), at({580, 840}));
+    QVERIFY(snapped.wait(30000));
+    QCOMPARE(snapped.front().front().toBool(), true);
+    QCOMPARE(doc().doc().regions.size(), 1u);
+    // The snapped outline hugs the dress (its bounds within 20 px of the
+    // sample document's outline), not the rectangle.
+    const cv::Rect2f got = polygon_bounds(doc().doc().regions[0].shape.outline);
+    const cv::Rect2f want = polygon_bounds(make_sample_scene().document.regions[0].shape.outline);
+    QVERIFY2(
+        std::abs(got.x - want.x) < 20 && std::abs(got.br().x - want.br().x) < 20 &&
+            std::abs(got.y - want.y) < 20 && std::abs(got.br().y - want.br().y) < 20,
+        qPrintable(QString("%1 %2 %3 %4").arg(got.x).arg(got.y).arg(got.width).arg(got.height)));
+  }
+
+  void recovery_is_offered_after_a_crash() {
+    // What a crashed studio left: its recovery file, under a pid no process has.
+    MappingDocument crashed = doc().doc();
+    crashed.regions.push_back(make_region({{300, 300}, {470, 300}, {400, 700}}, "lost work",
+                                          doc().photo().size(), "", cv::Vec3b(10, 200, 30)));
+    RecoveryStore(tmp_->path() / "recovery", 99999999).write(crashed, tmp_->path() / "look.xml");
+    StudioOptions o = options();
+    o.offer_recovery = true;
+    // Answers the question when it comes.
+    bool asked = false;
+    QTimer answer;
+    connect(&answer, &QTimer::timeout, [&] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        asked = true;
+        box->button(QMessageBox::Yes)->click();
+      }
+    });
+    answer.start(20);
+    MainWindow recovered(o);
+    QTRY_VERIFY_WITH_TIMEOUT(asked, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(recovered.document().doc() == crashed, 10000);
+    QVERIFY(recovered.document().modified());
+    QCOMPARE(recovered.document().file(), tmp_->path() / "look.xml");
+    // The crashed process's file is gone; the recovery is this process's now.
+    QVERIFY(!fs::exists(tmp_->path() / "recovery" / "recovery-99999999.xml"));
+    recovered.document().undo_stack()->setClean();
+    recovered.renderer().wait_idle();
   }
 
   void large_photo_drag_previews_then_renders_full() {

@@ -146,6 +146,15 @@ TEST(Preview, ScaleKeepsTheScreenSizedPhotoBelowTheBudget) {
   EXPECT_NEAR(4000 * s * 3000 * s, kPreviewPixels, 1.0);
 }
 
+TEST(Preview, ScaleFollowsTheViewInPowersOfTwo) {
+  const cv::Size big(4000, 3000);
+  EXPECT_DOUBLE_EQ(preview_scale_for_view(big, 0.2), 0.25);  // fitted: a quarter
+  EXPECT_DOUBLE_EQ(preview_scale_for_view(big, 0.25), 0.25);
+  EXPECT_DOUBLE_EQ(preview_scale_for_view(big, 0.1), 0.125);
+  EXPECT_DOUBLE_EQ(preview_scale_for_view(big, 2.0), preview_scale(big));  // capped
+  EXPECT_DOUBLE_EQ(preview_scale_for_view({800, 600}, 3.0), 1.0);
+}
+
 TEST(Preview, ScaledRegionCoversTheSameFabric) {
   const SampleScene scene = make_sample_scene("plaid");
   const RegionSpec& r = scene.document.regions.front();
