@@ -90,7 +90,7 @@ std::string stored_extension(const fs::path& path) {
 }
 
 bool is_image_extension(const std::string& ext) {
-  static const std::set<std::string> kImages = {".png", ".jpg", ".bmp", ".tiff", ".webp", ".jp2"};
+  static const std::set<std::string> kImages = {".png", ".jpg", ".bmp", ".tiff", ".webp"};
   return kImages.contains(ext);
 }
 

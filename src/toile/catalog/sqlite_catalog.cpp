@@ -819,6 +819,8 @@ class SqliteCatalog final : public Catalog {
     std::set<fs::path> files;
     std::set<std::string> thumbnails;
     for (const Item& it : all) {
+      const std::string key = thumbnail_key(it);
+      if (!key.empty()) thumbnails.insert(key);
       if (it.file) {
         files.insert(store_.path(*it.file));
         if (!store_.has(*it.file)) {
@@ -826,9 +828,7 @@ class SqliteCatalog final : public Catalog {
           continue;
         }
       }
-      const std::string key = thumbnail_key(it);
       if (key.empty()) continue;
-      thumbnails.insert(key);
       std::error_code ec;
       if (fs::exists(store_.thumbnail_path(key), ec)) continue;
       report.missing_thumbnails.push_back(describe(it));
