@@ -49,7 +49,8 @@ class CatalogLibrary : public AssetLibrary {
     std::vector<PhotoAsset> out;
     for (const catalog::Item& item : catalog_->list({catalog::Kind::kPhoto, {}})) {
       if (!item.file) continue;
-      out.push_back({item.name, catalog_->file_path(*item.file), thumbnail_of(item)});
+      out.push_back(
+          {item.name, "photo:" + item.name, catalog_->file_path(*item.file), thumbnail_of(item)});
     }
     return out;
   }
@@ -72,7 +73,50 @@ class CatalogLibrary : public AssetLibrary {
     return documents_ / (photo.name + ".xml");
   }
 
+  std::optional<fs::path> resolve_photo(const std::string& href) override {
+    const std::optional<catalog::ItemRef> ref = catalog::parse_item_ref(href);
+    if (!ref) return std::nullopt;
+    return catalog_->file_path(*find_item(*ref, catalog::Kind::kPhoto, href).file);
+  }
+
+  FabricRef resolve_fabric(const FabricRef& ref) override {
+    const std::optional<catalog::ItemRef> r = catalog::parse_item_ref(ref.href);
+    if (!r) return ref;
+    const catalog::Item it = find_item(*r, catalog::Kind::kFabric, ref.href);
+    FabricRef out = ref;
+    out.href = it.file ? fs::absolute(catalog_->file_path(*it.file)).generic_string() : "";
+    out.procedural = it.fabric ? it.fabric->procedural : "";
+    if (!out.procedural.empty()) {
+      out.ppcm.reset();  // a procedural fabric's scale is in its spec
+      out.repeat_cm.reset();
+    } else if (!ref.ppcm && !ref.repeat_cm && it.fabric) {
+      out.ppcm = it.fabric->ppcm;
+      if (it.fabric->repeat) {
+        out.repeat_cm = cv::Point2d(it.fabric->repeat->width_cm, it.fabric->repeat->height_cm);
+      }
+    }
+    return out;
+  }
+
  private:
+  // The item a reference names, which must be of `kind` and have a file or
+  // a procedural spec.
+  catalog::Item find_item(const catalog::ItemRef& ref, catalog::Kind kind,
+                          const std::string& href) {
+    const std::string where = catalog_->dir().string();
+    if (ref.kind != kind) {
+      throw InputError(href + ": expected a " + std::string(catalog::to_string(kind)) +
+                       " of the catalog");
+    }
+    std::optional<catalog::Item> found = catalog_->find(kind, ref.name);
+    if (!found) throw InputError(href + ": no such item in the catalog " + where);
+    const bool procedural = found->fabric && !found->fabric->procedural.empty();
+    if (!found->file && !procedural) {
+      throw InputError(href + ": the catalog item has no image (" + where + ")");
+    }
+    return *found;
+  }
+
   void add_samples() {
     const SampleScene scene = make_sample_scene("plaid");
     const fs::path photo = documents_ / "sample-photo.png";
@@ -81,12 +125,12 @@ class CatalogLibrary : public AssetLibrary {
     options.name = "sample-photo";
     options.title = "Sample: sleeveless A-line dress";
     options.tags = {"sample"};
-    const catalog::Item item = catalog_->add_photo(photo, options).item;
+    const catalog::Item photo_item = catalog_->add_photo(photo, options).item;
     fs::remove(photo);
-    // Its document points at the catalog's copy of the photo.
+    // Its document names the photo in the catalog, as `toile map` reads it.
     MappingDocument doc = scene.document;
-    doc.photo_href = catalog_->file_path(*item.file).generic_string();
-    save_mapping_document(doc, documents_ / (item.name + ".xml"));
+    doc.photo_href = "photo:" + photo_item.name;
+    save_mapping_document(doc, documents_ / (photo_item.name + ".xml"));
     for (const auto& [name, spec] : kColourways) {
       if (catalog_->find(catalog::Kind::kFabric, name)) continue;
       catalog::AddOptions o;
@@ -111,18 +155,11 @@ class CatalogLibrary : public AssetLibrary {
     return thumb;
   }
 
-  FabricAsset asset_of(const catalog::Item& item) {
+  FabricAsset asset_of(const catalog::Item& it) {
     FabricRef ref;
-    ref.id = item.name;
-    ref.procedural = item.fabric->procedural;
-    if (item.file) ref.href = fs::absolute(catalog_->file_path(*item.file)).generic_string();
-    if (ref.procedural.empty()) {
-      ref.ppcm = item.fabric->ppcm;
-      if (item.fabric->repeat) {
-        ref.repeat_cm = cv::Point2d(item.fabric->repeat->width_cm, item.fabric->repeat->height_cm);
-      }
-    }
-    return {item.name, ref, thumbnail_of(item)};
+    ref.id = it.name;
+    ref.href = "fabric:" + it.name;  // the scale comes from the catalog too
+    return {it.name, ref, thumbnail_of(it)};
   }
 
   std::unique_ptr<catalog::Catalog> catalog_;

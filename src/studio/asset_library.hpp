@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,13 +18,14 @@ namespace toile::studio {
 
 struct PhotoAsset {
   std::string name;  ///< unique in the library
+  std::string href;  ///< what a document records (`photo:NAME`)
   std::filesystem::path file;
   QImage thumbnail;
 };
 
 struct FabricAsset {
   std::string name;  ///< unique in the library
-  FabricRef ref;     ///< what a document records: an absolute href or a procedural spec
+  FabricRef ref;     ///< what a document records: `fabric:NAME`
   QImage thumbnail;
 };
 
@@ -40,6 +42,15 @@ class AssetLibrary {
   /// Where the document of a photo lives (it may not exist yet): opening a
   /// photo from the Style bar reopens this document or starts it.
   virtual std::filesystem::path document_for(const PhotoAsset& photo) = 0;
+  /// The file a document's photo href names: for a catalog reference
+  /// (`photo:NAME`) the stored file; nothing for any other href. Throws
+  /// InputError for a reference to a missing item.
+  virtual std::optional<std::filesystem::path> resolve_photo(const std::string& href) = 0;
+  /// A fabric as load_fabrics() reads it: a `fabric:NAME` href replaced by
+  /// the stored file (absolute) or the procedural spec, with the catalog's
+  /// scale where `ref` gives none; any other fabric as it is. Throws
+  /// InputError for a reference to a missing item.
+  virtual FabricRef resolve_fabric(const FabricRef& ref) = 0;
 };
 
 /// Largest side of the bars' thumbnails, pixels.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "toile/catalog/catalog.hpp"
+
 namespace fs = std::filesystem;
 
 namespace toile::studio {
@@ -68,7 +70,7 @@ void regenerate_mesh(RegionSpec& region, int rows, int cols) {
 
 namespace {
 std::string rebase(const std::string& href, const fs::path& from_dir, const fs::path& to_dir) {
-  if (href.empty()) return href;
+  if (href.empty() || catalog::parse_item_ref(href)) return href;
   const fs::path absolute = fs::absolute(from_dir / href).lexically_normal();
   if (to_dir.empty()) return absolute.generic_string();
   return absolute.lexically_relative(fs::absolute(to_dir).lexically_normal()).generic_string();

@@ -63,14 +63,12 @@ int main(int argc, char** argv) {
   options.modal_errors = screenshot.empty();
   toile::studio::MainWindow window(options);
   window.resize(width, height);
+  if (!screenshot.empty()) window.screenshot_when_ready(screenshot);
   if (!document.empty()) {
     window.open_document(document);
   } else {
     const auto& photos = window.style_bar()->photos();
     if (!photos.empty()) window.open_photo(photos.front());
-  }
-  if (!screenshot.empty()) {
-    window.screenshot_when_ready(screenshot);
   }
   window.show();
   return app.exec();

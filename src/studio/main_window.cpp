@@ -42,30 +42,23 @@ QString q(const fs::path& p) {
   return QString::fromStdString(p.string());
 }
 
-// What opening a document reads off the GUI thread.
+// A document to open: parsed on the GUI thread (the XML is small), its
+// photo read off it (a large photo takes a while).
 struct Loaded {
   MappingDocument doc;
+  fs::path file, base_dir, photo_file;
   cv::Mat photo;
-  fs::path file, base_dir;
   QString error;
 };
 
-Loaded load_document(const fs::path& file) {
-  Loaded out;
+Loaded with_photo(Loaded l) {
   try {
-    out.doc = load_mapping_document(file);
-    validate_mapping_document(out.doc, file.string());
-    out.file = file;
-    out.base_dir = fs::absolute(file).parent_path();
-    try {
-      out.photo = load_image(out.base_dir / out.doc.photo_href);
-    } catch (const InputError& e) {
-      throw InputError(file.string() + ": photo: " + e.what());
-    }
+    l.photo = load_image(l.photo_file);
   } catch (const std::exception& e) {
-    out.error = QString::fromUtf8(e.what());
+    l.error = QString::fromUtf8(
+        ((l.file.empty() ? std::string() : l.file.string() + ": photo: ") + e.what()).c_str());
   }
-  return out;
+  return l;
 }
 
 }  // namespace
@@ -94,6 +87,7 @@ MainWindow::MainWindow(const StudioOptions& options, QWidget* parent)
   setWindowIcon(theme::icon("mesh"));
   library_ = open_catalog_library(options.library_dir.empty() ? default_library_dir()
                                                               : options.library_dir);
+  doc_.set_fabric_resolver([this](const FabricRef& f) { return library_->resolve_fabric(f); });
   view_ = new WorkView(&doc_, this);
   setCentralWidget(view_);
   setDockOptions(AnimatedDocks | AllowNestedDocks);
@@ -346,7 +340,9 @@ void MainWindow::show_error(const QString& title, const QString& text) {
   if (screenshot_) {
     // Nobody sees a dialog in screenshot mode: the error goes to the caller.
     std::fprintf(stderr, "toile-studio: %s: %s\n", qPrintable(title), qPrintable(text));
-    QCoreApplication::exit(1);
+    screenshot_.reset();
+    // Queued: an error while opening comes before the event loop runs.
+    QTimer::singleShot(0, [] { QCoreApplication::exit(1); });
     return;
   }
   if (options_.modal_errors) QMessageBox::warning(this, title, text);
@@ -378,47 +374,55 @@ void MainWindow::on_rendered(const RenderResult& result) {
 
 // ---- documents ----------------------------------------------------------
 
+fs::path MainWindow::photo_file(const MappingDocument& doc, const fs::path& base_dir) {
+  if (std::optional<fs::path> f = library_->resolve_photo(doc.photo_href)) return *f;
+  return base_dir / doc.photo_href;
+}
+
 void MainWindow::open_document(const fs::path& file) {
+  Loaded l;
+  try {
+    l.doc = load_mapping_document(file);
+    validate_mapping_document(l.doc, file.string());
+    l.file = file;
+    l.base_dir = fs::absolute(file).parent_path();
+    l.photo_file = photo_file(l.doc, l.base_dir);
+  } catch (const std::exception& e) {
+    show_error(tr("Open"), QString::fromUtf8(e.what()));
+    return;
+  }
   run_job<Loaded>(
-      tr("Opening %1…").arg(q(file.filename())), [file] { return load_document(file); },
-      [this](const Loaded& l) {
-        if (!l.error.isEmpty()) {
-          show_error(tr("Open"), l.error);
+      tr("Opening %1…").arg(q(file.filename())), [l] { return with_photo(l); },
+      [this](const Loaded& r) {
+        if (!r.error.isEmpty()) {
+          show_error(tr("Open"), r.error);
           return;
         }
         try {
-          doc_.reset(l.doc, l.photo, l.file, l.base_dir);
+          doc_.reset(r.doc, r.photo, r.file, r.base_dir);
         } catch (const std::exception& e) {
           show_error(tr("Open"), QString::fromUtf8(e.what()));
           return;
         }
-        add_recent(l.file);
+        add_recent(r.file);
         loaded_once_ = true;
-        statusBar()->showMessage(tr("Opened %1").arg(q(l.file)), 4000);
+        statusBar()->showMessage(tr("Opened %1").arg(q(r.file)), 4000);
         emit loaded();
       });
 }
 
-void MainWindow::new_document(const fs::path& photo) {
-  const fs::path abs = fs::absolute(photo);
+void MainWindow::new_document(const fs::path& photo, const std::string& href) {
+  Loaded l;
+  l.photo_file = fs::absolute(photo);
+  l.doc.photo_href = href.empty() ? l.photo_file.generic_string() : href;
   run_job<Loaded>(
-      tr("Loading %1…").arg(q(photo.filename())),
-      [abs] {
-        Loaded l;
-        try {
-          l.photo = load_image(abs);
-          l.doc.photo_href = abs.generic_string();
-        } catch (const std::exception& e) {
-          l.error = QString::fromUtf8(e.what());
-        }
-        return l;
-      },
-      [this](const Loaded& l) {
-        if (!l.error.isEmpty()) {
-          show_error(tr("New document"), l.error);
+      tr("Loading %1…").arg(q(photo.filename())), [l] { return with_photo(l); },
+      [this](const Loaded& r) {
+        if (!r.error.isEmpty()) {
+          show_error(tr("New document"), r.error);
           return;
         }
-        doc_.reset(l.doc, l.photo, {}, {});
+        doc_.reset(r.doc, r.photo, {}, {});
         loaded_once_ = true;
         view_->set_tool(Tool::kRegion);
         statusBar()->showMessage(
@@ -434,7 +438,7 @@ void MainWindow::open_photo(const PhotoAsset& photo) {
   if (fs::exists(doc)) {
     open_document(doc);
   } else {
-    new_document(photo.file);
+    new_document(photo.file, photo.href);
   }
 }
 
@@ -556,7 +560,7 @@ void MainWindow::offer_recovery() {
   if (answer == QMessageBox::Cancel) return;
   if (answer == QMessageBox::Yes) {
     try {
-      const cv::Mat photo = load_image(r.doc.photo_href);
+      const cv::Mat photo = load_image(photo_file(r.doc, {}));
       doc_.reset(r.doc, photo, r.original, {});
       doc_.mark_modified();
       loaded_once_ = true;

@@ -56,8 +56,9 @@ class MainWindow : public QMainWindow {
   /// Opens a mapping document off the GUI thread; `loaded` follows. Errors
   /// are shown, and the current document stays.
   void open_document(const std::filesystem::path& file);
-  /// Starts an untitled document on a photo (no regions).
-  void new_document(const std::filesystem::path& photo);
+  /// Starts an untitled document on a photo file (no regions); the document
+  /// names it `href` (a catalog reference) or, by default, its path.
+  void new_document(const std::filesystem::path& photo, const std::string& href = {});
   /// Opens the document of a library photo, or starts one.
   void open_photo(const PhotoAsset& photo);
   /// Saves to `file`; returns false (and shows why) when it fails.
@@ -87,6 +88,8 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
+  std::filesystem::path photo_file(const MappingDocument& doc,
+                                   const std::filesystem::path& base_dir);
   void build_actions();
   void build_docks();
   void request_render(bool preview, const MappingDocument& doc);

@@ -118,7 +118,7 @@ FabricSet StudioDocument::load_needed_fabrics(const MappingDocument& doc) {
     auto it = loaded_.find(key);
     if (it == loaded_.end()) {
       MappingDocument one;
-      one.fabrics = {f};
+      one.fabrics = {resolver_ ? resolver_(f) : f};
       FabricSet loaded = load_fabrics(one, {});
       it = loaded_.emplace(key, loaded.begin()->second).first;
     }

@@ -5,6 +5,7 @@
 // small: points and settings), so undo and redo restore it exactly.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -49,6 +50,12 @@ class StudioDocument : public QObject {
   const FabricSet& fabrics() const { return fabrics_; }
   QUndoStack* undo_stack() { return &undo_; }
   bool modified() const { return !undo_.isClean(); }
+  /// How a document's fabric becomes what load_fabrics() reads (catalog
+  /// references resolved); without one, fabrics load as they are.
+  void set_fabric_resolver(std::function<FabricRef(const FabricRef&)> resolver) {
+    resolver_ = std::move(resolver);
+  }
+
   /// Marks the document as having unsaved changes (a recovered document).
   void mark_modified();
 
@@ -102,6 +109,7 @@ class StudioDocument : public QObject {
   std::map<std::string, FabricImage> loaded_;  // by fabric key (file or spec with scale)
   int selected_ = -1;
   QUndoStack undo_;
+  std::function<FabricRef(const FabricRef&)> resolver_;
 };
 
 }  // namespace toile::studio

@@ -26,6 +26,7 @@
 #include "studio/work_view.hpp"
 #include "test_util.hpp"
 #include "toile/image/image_io.hpp"
+#include "toile/mapping/procedural_fabric.hpp"
 #include "toile/mapping/sample_scene.hpp"
 
 namespace fs = std::filesystem;
@@ -263,9 +264,12 @@ class StudioGuiTest : public QObject {
     const MappingDocument& d = doc().doc();
     const FabricRef* f = d.find_fabric(d.regions[0].fabric_id);
     QVERIFY(f != nullptr);
-    QCOMPARE(f->procedural, std::string("stripes"));
+    QCOMPARE(f->href, std::string("fabric:stripes"));  // a catalog reference
     QVERIFY(!d.regions[0].color);
-    QVERIFY(doc().fabrics().count(f->id) == 1);
+    // It loads as the catalog's procedural stripes.
+    QCOMPARE(cv::norm(doc().fabrics().at(f->id).bgr, make_procedural_fabric("stripes").bgr,
+                      cv::NORM_INF),
+             0.0);
     wait_rendered();
     emit window_->color_bar()->color_picked(QColor("#1d3557"));
     QCOMPARE(doc().doc().regions[0].color, std::optional<cv::Vec3b>(cv::Vec3b(0x57, 0x35, 0x1d)));
@@ -377,13 +381,15 @@ class StudioGuiTest : public QObject {
     QCOMPARE(bar->fabrics().size(), before + 1);
     const FabricAsset& added = bar->fabrics().back();
     QCOMPARE(added.name, std::string("selvedge"));
-    // The catalog keeps its own copy of the file, with the same pixels.
-    QVERIFY(fs::path(added.ref.href) != denim);
-    cv::Mat diff;
-    cv::absdiff(load_image(added.ref.href), img, diff);
-    QCOMPARE(cv::countNonZero(diff.reshape(1)), 0);
+    // The document names it in the catalog, which keeps its own copy of the
+    // file, with the same pixels.
+    QCOMPARE(added.ref.href, std::string("fabric:selvedge"));
     bar->pick(static_cast<int>(bar->fabrics().size()) - 1);
-    QCOMPARE(doc().doc().find_fabric(doc().doc().regions[0].fabric_id)->href, added.ref.href);
+    const std::string id = doc().doc().regions[0].fabric_id;
+    QCOMPARE(doc().doc().find_fabric(id)->href, added.ref.href);
+    cv::Mat diff;
+    cv::absdiff(doc().fabrics().at(id).bgr, img, diff);
+    QCOMPARE(cv::countNonZero(diff.reshape(1)), 0);
     // A file that is not an image is refused with a message, nothing added.
     const fs::path junk = tmp_->path() / "junk.png";
     std::ofstream(junk) << "not an image";

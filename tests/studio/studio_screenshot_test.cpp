@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -65,6 +67,10 @@ TEST(StudioScreenshot, BadDocumentFailsWithAMessage) {
                           (dir / "x.png").string() + " 2>" + (dir / "err.txt").string();
   EXPECT_NE(std::system(cmd.c_str()), 0);
   EXPECT_FALSE(fs::exists(dir / "x.png"));
+  // The reason, naming the file, instead of a dialog nobody sees.
+  std::ifstream err(dir / "err.txt");
+  const std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("missing.xml: no such file"), std::string::npos) << text;
 }
 
 }  // namespace
