@@ -145,19 +145,18 @@ ControlBox::ControlBox(StudioDocument* doc, QWidget* parent) : QWidget(parent), 
     if (!refreshing_) doc_->edit_selected(text, change, key);
   };
   connect(scale_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
-    edit(tr("Fabric scale"), MergeKey::kPlacement,
-         [v](RegionSpec& r) { r.placement.px_per_cm = v; });
+    edit(tr("Fabric scale"), MergeKey::kScale, [v](RegionSpec& r) { r.placement.px_per_cm = v; });
   });
   connect(rotation_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
-    edit(tr("Fabric rotation"), MergeKey::kPlacement,
+    edit(tr("Fabric rotation"), MergeKey::kRotation,
          [v](RegionSpec& r) { r.placement.rotation_deg = v; });
   });
   connect(offset_x_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
-    edit(tr("Fabric offset"), MergeKey::kPlacement,
+    edit(tr("Fabric offset"), MergeKey::kOffset,
          [v](RegionSpec& r) { r.placement.offset_cm.x = v; });
   });
   connect(offset_y_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
-    edit(tr("Fabric offset"), MergeKey::kPlacement,
+    edit(tr("Fabric offset"), MergeKey::kOffset,
          [v](RegionSpec& r) { r.placement.offset_cm.y = v; });
   });
   connect(mode_, &QComboBox::currentIndexChanged, this, [=, this](int) {
@@ -165,11 +164,11 @@ ControlBox::ControlBox(StudioDocument* doc, QWidget* parent) : QWidget(parent), 
     edit(tr("Shading mode"), MergeKey::kNone, [mode](RegionSpec& r) { r.shading.mode = mode; });
   });
   connect(strength_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
-    edit(tr("Shading strength"), MergeKey::kShading,
+    edit(tr("Shading strength"), MergeKey::kStrength,
          [v](RegionSpec& r) { r.shading.strength = static_cast<float>(v); });
   });
   connect(gloss_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
-    edit(tr("Gloss"), MergeKey::kShading,
+    edit(tr("Gloss"), MergeKey::kGloss,
          [v](RegionSpec& r) { r.shading.gloss = static_cast<float>(v); });
   });
   connect(feather_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {

@@ -1,10 +1,12 @@
-// toile-studio [DOC.xml] [--screenshot OUT.png]: the desktop app. Without a
+// toile-studio [DOC.xml] [--screenshot OUT.png] [--size WxH] [--tool T]: the desktop app. Without a
 // document it opens the library's sample; with --screenshot it writes a PNG
 // of the whole window once the mapping is shown, then exits.
 
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 
 #include <QApplication>
@@ -15,10 +17,16 @@
 
 namespace {
 
+const std::map<std::string, toile::studio::Tool> kTools{{"select", toile::studio::Tool::kSelect},
+                                                        {"region", toile::studio::Tool::kRegion},
+                                                        {"mesh", toile::studio::Tool::kMesh},
+                                                        {"snap", toile::studio::Tool::kSnap},
+                                                        {"pan", toile::studio::Tool::kPan}};
+
 int usage(const char* message) {
   std::fprintf(stderr,
                "toile-studio: %s\nusage: toile-studio [DOC.xml] [--screenshot OUT.png] "
-               "[--size WIDTHxHEIGHT]\n",
+               "[--size WIDTHxHEIGHT] [--tool select|region|mesh|snap|pan]\n",
                message);
   return 2;
 }
@@ -32,15 +40,20 @@ int main(int argc, char** argv) {
   toile::studio::theme::apply(app);
 
   std::string document, screenshot;
+  std::optional<toile::studio::Tool> tool;
   int width = 1600, height = 1000;
   const QStringList args = QApplication::arguments();
   for (int i = 1; i < args.size(); ++i) {
     const QString a = args[i];
-    if (a == "--screenshot" || a == "--size") {
+    if (a == "--screenshot" || a == "--size" || a == "--tool") {
       if (i + 1 >= args.size()) return usage("missing value after an option");
       const QString v = args[++i];
       if (a == "--screenshot") {
         screenshot = v.toStdString();
+      } else if (a == "--tool") {
+        const auto t = kTools.find(v.toStdString());
+        if (t == kTools.end()) return usage("--tool: expected select, region, mesh, snap or pan");
+        tool = t->second;
       } else if (std::sscanf(v.toUtf8().constData(), "%dx%d", &width, &height) != 2 ||
                  width < 640 || height < 480 || width > 8000 || height > 8000) {
         return usage("--size: expected WIDTHxHEIGHT, at least 640x480");
@@ -69,6 +82,11 @@ int main(int argc, char** argv) {
   } else {
     const auto& photos = window.style_bar()->photos();
     if (!photos.empty()) window.open_photo(photos.front());
+  }
+  if (tool) {
+    // After the document: a new one starts with the region tool.
+    QObject::connect(&window, &toile::studio::MainWindow::loaded, &window,
+                     [&window, t = *tool] { window.set_tool(t); });
   }
   window.show();
   return app.exec();

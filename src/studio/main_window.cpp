@@ -261,10 +261,11 @@ void MainWindow::build_actions() {
   // Tools: one of them is active.
   auto* tools = new QActionGroup(this);
   auto tool = [&](const QString& icon, const QString& text, const QString& key, Tool t) {
-    QAction* a = action(icon, text, QKeySequence(key), [this, t] { view_->set_tool(t); });
+    QAction* a = action(icon, text, QKeySequence(key), [this, t] { set_tool(t); });
     a->setCheckable(true);
     a->setChecked(t == Tool::kSelect);
     tools->addAction(a);
+    tool_actions_[t] = a;
     return a;
   };
   QAction* t_select = tool("select", tr("Select and edit regions"), "V", Tool::kSelect);
@@ -327,6 +328,11 @@ void MainWindow::build_actions() {
   side->setMovable(false);
   side->addActions({t_select, t_region, t_mesh, t_snap, t_pan});
   addToolBar(Qt::LeftToolBarArea, side);
+}
+
+void MainWindow::set_tool(Tool tool) {
+  view_->set_tool(tool);
+  tool_actions_.at(tool)->setChecked(true);
 }
 
 void MainWindow::update_title() {

@@ -4,6 +4,7 @@
 // document commands, autosave and recovery, and the screenshot mode.
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -14,6 +15,7 @@
 #include "studio/recovery.hpp"
 #include "studio/render_service.hpp"
 #include "studio/studio_document.hpp"
+#include "studio/work_view.hpp"
 
 class QAction;
 class QLabel;
@@ -22,7 +24,6 @@ class QProgressBar;
 
 namespace toile::studio {
 
-class WorkView;
 class ControlBox;
 class FabricWindow;
 class StyleBar;
@@ -65,6 +66,8 @@ class MainWindow : public QMainWindow {
   bool save_to(const std::filesystem::path& file);
   /// Renders at full resolution and writes a PNG or JPEG, off the GUI thread.
   void export_to(const std::filesystem::path& file);
+  /// Makes `tool` the work window's tool (and checks its button).
+  void set_tool(Tool tool);
   /// Whether an open, export or snap is running.
   bool busy() const { return jobs_ > 0; }
 
@@ -128,6 +131,7 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QAction *undo_ = nullptr, *redo_ = nullptr;
+  std::map<Tool, QAction*> tool_actions_;
 
   std::uint64_t last_requested_ = 0;
   std::optional<std::filesystem::path> screenshot_;

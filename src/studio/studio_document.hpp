@@ -22,8 +22,11 @@ namespace toile::studio {
 /// slider dragged through many values is one edit).
 enum class MergeKey : int {
   kNone = -1,
-  kShading = 1,
-  kPlacement,
+  kScale = 1,
+  kRotation,
+  kOffset,
+  kStrength,
+  kGloss,
   kFeather,
 };
 
