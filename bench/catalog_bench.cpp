@@ -18,6 +18,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "toile/catalog/catalog.hpp"
+#include "toile/catalog/ingest.hpp"
+#include "toile/catalog/sha256.hpp"
 #include "toile/image/image_io.hpp"
 #include "toile/mapping/procedural_fabric.hpp"
 
@@ -100,6 +102,19 @@ void BM_AddFabrics(benchmark::State& state) {
       kFabrics, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_AddFabrics)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// The part of an add before anything is written: read, decode (the checks
+// of every image toile reads) and hash.
+void BM_ReadDecodeHash(benchmark::State& state) {
+  Library& lib = library();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    cv::Mat decoded;
+    const FileBytes f = read_image_file(lib.images[i++ % lib.images.size()], decoded);
+    benchmark::DoNotOptimize(sha256_hex(f.bytes));
+  }
+}
+BENCHMARK(BM_ReadDecodeHash)->Unit(benchmark::kMillisecond);
 
 // The catalog the searches run on: the built-in fabrics and the 1,000.
 Catalog& filled() {
