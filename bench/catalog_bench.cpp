@@ -144,7 +144,7 @@ void BM_Search(benchmark::State& state, const char* query, std::size_t expected)
 BENCHMARK_CAPTURE(BM_Search, one_title, "ochre dots 503", 1)->Unit(benchmark::kMicrosecond);
 // A colour and a composition's word: 40 of 1,000.
 BENCHMARK_CAPTURE(BM_Search, tag_and_fibre, "plum linen", 40)->Unit(benchmark::kMicrosecond);
-// A prefix that matches a fifth of the catalog (the built-in plaid too).
+// A prefix that matches a quarter of the 1,000 (and the built-in plaid).
 BENCHMARK_CAPTURE(BM_Search, prefix_fifth, "pla", 251)->Unit(benchmark::kMicrosecond);
 
 // List by kind and tag (no full text): 500 of 1,000.
