@@ -329,7 +329,8 @@ int run(const CatalogOptions& o, const std::string& sub) {
 void add_item_options(CLI::App* cmd, CatalogOptions& o) {
   cmd->add_option("--name", o.name, "Name to refer to it by (default: from the file name)");
   cmd->add_option("--title", o.title, "Title (default: the file name)");
-  cmd->add_option("--tag", o.tags, "Tag (repeat for more)");
+  cmd->add_option("--tag", o.tags, "Tag (repeat for more)")
+      ->allow_extra_args(false);  // one word each, so that a file after it stays the file
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <string>
@@ -13,7 +14,6 @@
 #include "catalog/catalog_test_util.hpp"
 #include "test_util.hpp"
 #include "toile/catalog/catalog.hpp"
-#include "toile/error.hpp"
 
 namespace fs = std::filesystem;
 

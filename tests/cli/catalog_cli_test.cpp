@@ -66,9 +66,11 @@ class CatalogCli : public ::testing::Test {
 };
 
 TEST_F(CatalogCli, AddsListsShowsSearchesAndRemoves) {
-  EXPECT_TRUE(
-      has(catalog("add-photo " + image("model.png", 10) + " --title 'Studio look' --tag front").out,
-          "added photo 'model' (#10)"));  // after the nine built-in fabrics
+  // A --tag before the file leaves the file to be the file.
+  EXPECT_TRUE(has(catalog("add-photo --tag front " + image("model.png", 10) +
+                          " --title 'Studio look' --tag side")
+                      .out,
+                  "added photo 'model' (#10)"));  // after the nine built-in fabrics
   const nlohmann::json added =
       catalog_json("add-fabric " + image("blue.png", 200) +
                    " --ppcm 20 --preset denim --composition '98% cotton' --tag indigo");
@@ -99,6 +101,7 @@ TEST_F(CatalogCli, AddsListsShowsSearchesAndRemoves) {
   EXPECT_EQ(found[0]["name"], "blue");
   const nlohmann::json shown = catalog_json("show photo:model");
   EXPECT_EQ(shown["title"], "Studio look");
+  EXPECT_EQ(shown["tags"], nlohmann::json({"front", "side"}));
   EXPECT_TRUE(fs::exists(shown["thumbnail"].get<std::string>()));
   EXPECT_TRUE(has(catalog("show blue").out, "composition  98% cotton"));
 
