@@ -271,6 +271,26 @@ TEST(Catalog, FabricPropertiesAreCheckedAndKept) {
   EXPECT_EQ(catalog->list({.kind = Kind::kFabric, .tag = ""}).size(), fabric_presets().size() + 5);
 }
 
+TEST(Catalog, ProceduralFabricsKeepTheirSpec) {
+  const toile::test::TempDir dir;
+  const auto catalog = open_catalog(dir / "cat");
+  FabricData navy;
+  navy.procedural = "stripes:colors=1d3557/f1faee";
+  navy.physics = fabric_preset("jersey_knit");
+  const Item item = catalog->add_procedural_fabric(opts("", "", {"navy"}), navy).item;
+  EXPECT_EQ(item.name, "stripes-2");  // the built-in stripes has the name
+  EXPECT_EQ(item.fabric->procedural, navy.procedural);
+  EXPECT_EQ(item.fabric->physics.stretch_weft, fabric_preset("jersey_knit").stretch_weft);
+  EXPECT_FALSE(item.file);
+  EXPECT_EQ(count_files(dir / "cat" / "thumbnails"), 1);  // made with the add
+  EXPECT_TRUE(fs::exists(catalog->thumbnail(item)));
+  FabricData bad;
+  bad.procedural = "paisley";
+  EXPECT_TRUE(contains(input_error([&] { catalog->add_procedural_fabric({}, bad); }), "paisley"));
+  catalog->remove(item.id);
+  EXPECT_EQ(count_files(dir / "cat" / "thumbnails"), 0);
+}
+
 TEST(Catalog, FullTextSearchFindsTitlesTagsAndCompositions) {
   const toile::test::TempDir dir;
   const auto catalog = open_catalog(dir / "cat");
