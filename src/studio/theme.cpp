@@ -61,6 +61,20 @@ void apply(QApplication& app) {
 
 namespace {
 
+// A path through `points`, closed back to the first when `closed`.
+QPainterPath path_through(std::initializer_list<QPointF> points, bool closed) {
+  QPainterPath path;
+  for (const QPointF& p : points) {
+    if (path.elementCount() == 0) {
+      path.moveTo(p);
+    } else {
+      path.lineTo(p);
+    }
+  }
+  if (closed) path.closeSubpath();
+  return path;
+}
+
 // Draws one icon into a 32 × 32 box with a light stroke.
 void draw(QPainter& p, const QString& name) {
   const QPen pen(QColor(225, 225, 230), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
@@ -68,17 +82,9 @@ void draw(QPainter& p, const QString& name) {
   p.setBrush(Qt::NoBrush);
   const QColor accent = kAccent.lighter(130);
   if (name == "select") {
-    QPainterPath a;
-    a.moveTo(9, 5);
-    a.lineTo(9, 26);
-    a.lineTo(14, 21);
-    a.lineTo(18, 29);
-    a.lineTo(21, 27.5);
-    a.lineTo(17, 19.5);
-    a.lineTo(24, 19.5);
-    a.closeSubpath();
     p.setBrush(QColor(225, 225, 230));
-    p.drawPath(a);
+    p.drawPath(path_through(
+        {{9, 5}, {9, 26}, {14, 21}, {18, 29}, {21, 27.5}, {17, 19.5}, {24, 19.5}}, true));
   } else if (name == "region") {
     const QPointF pts[] = {{6, 24}, {10, 7}, {22, 5}, {27, 18}, {17, 27}};
     p.drawPolygon(pts, 5);
@@ -109,23 +115,11 @@ void draw(QPainter& p, const QString& name) {
     p.setPen(QPen(QColor(225, 225, 230), 1.6, Qt::DashLine));
     p.drawRect(QRectF(4, 4, 24, 24));
     p.setPen(pen);
-    QPainterPath s;  // a garment silhouette
-    s.moveTo(12, 8);
-    s.lineTo(20, 8);
-    s.lineTo(19, 14);
-    s.lineTo(24, 25);
-    s.lineTo(8, 25);
-    s.lineTo(13, 14);
-    s.closeSubpath();
-    p.setBrush(accent);
-    p.drawPath(s);
+    p.setBrush(accent);  // a garment silhouette
+    p.drawPath(path_through({{12, 8}, {20, 8}, {19, 14}, {24, 25}, {8, 25}, {13, 14}}, true));
   } else if (name == "pan") {
-    QPainterPath h;
-    h.moveTo(16, 4);
-    h.lineTo(16, 28);
-    h.moveTo(4, 16);
-    h.lineTo(28, 16);
-    p.drawPath(h);
+    p.drawLine(QPointF(16, 4), QPointF(16, 28));
+    p.drawLine(QPointF(4, 16), QPointF(28, 16));
     for (const auto& [a, b, c] : {std::tuple{QPointF(12, 8), QPointF(16, 4), QPointF(20, 8)},
                                   std::tuple{QPointF(12, 24), QPointF(16, 28), QPointF(20, 24)},
                                   std::tuple{QPointF(8, 12), QPointF(4, 16), QPointF(8, 20)},
@@ -135,29 +129,14 @@ void draw(QPainter& p, const QString& name) {
     }
   } else if (name == "new" || name == "open" || name == "save" || name == "export") {
     if (name == "open") {
-      QPainterPath f;
-      f.moveTo(4, 9);
-      f.lineTo(12, 9);
-      f.lineTo(14, 12);
-      f.lineTo(27, 12);
-      f.lineTo(27, 26);
-      f.lineTo(4, 26);
-      f.closeSubpath();
-      p.drawPath(f);
+      p.drawPath(path_through({{4, 9}, {12, 9}, {14, 12}, {27, 12}, {27, 26}, {4, 26}}, true));
     } else if (name == "save") {
       p.drawRoundedRect(QRectF(5, 5, 22, 22), 2, 2);
       p.drawRect(QRectF(10, 5, 12, 7));
       p.setBrush(accent);
       p.drawRect(QRectF(9, 17, 14, 10));
     } else {
-      QPainterPath d;
-      d.moveTo(8, 4);
-      d.lineTo(20, 4);
-      d.lineTo(25, 9);
-      d.lineTo(25, 28);
-      d.lineTo(8, 28);
-      d.closeSubpath();
-      p.drawPath(d);
+      p.drawPath(path_through({{8, 4}, {20, 4}, {25, 9}, {25, 28}, {8, 28}}, true));
       if (name == "new") {
         p.setPen(QPen(accent, 2.2));
         p.drawLine(QPointF(16.5, 12), QPointF(16.5, 22));
