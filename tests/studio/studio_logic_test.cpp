@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 

@@ -14,7 +14,6 @@
 
 #include "test_util.hpp"
 #include "toile/image/image_io.hpp"
-#include "toile/mapping/sample_scene.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,12 +1,6 @@
 # The studio (src/studio): GUI-free logic under GoogleTest; the tools, the
 # documents and the window under QTest on the offscreen platform; and a
 # screenshot of the whole window under xvfb-run on the xcb platform.
-set(TOILE_STUDIO_ENV
-  "QT_QPA_PLATFORM=offscreen"
-  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/studio/lsan.supp"
-  "TOILE_STUDIO_LIBRARY=${CMAKE_CURRENT_BINARY_DIR}/studio-library"
-  "XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/studio-runtime")
-
 toile_module_test(studio_logic_tests LIBRARIES toile_studio_lib
                   SOURCES studio/studio_logic_test.cpp)
 
@@ -16,11 +10,14 @@ target_link_libraries(studio_gui_tests PRIVATE toile_studio_lib toile_warnings Q
 target_include_directories(studio_gui_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(studio_gui_tests PRIVATE TOILE_SHARED_DATA="${TOILE_SHARED_DATA}")
 add_test(NAME studio_gui_tests COMMAND studio_gui_tests)
-set_tests_properties(studio_gui_tests PROPERTIES ENVIRONMENT "${TOILE_STUDIO_ENV}" TIMEOUT 300)
+# The tests give each window its own catalog and recovery folders, and
+# QStandardPaths' test mode keeps the settings apart.
+set_tests_properties(studio_gui_tests PROPERTIES TIMEOUT 300 ENVIRONMENT
+  "QT_QPA_PLATFORM=offscreen;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/studio/lsan.supp")
 
 # The window as a user sees it: toile-studio --screenshot under a virtual X
 # server, then checks of the picture.
-toile_module_test(studio_screenshot_tests LIBRARIES toile_studio_lib
+toile_module_test(studio_screenshot_tests LIBRARIES toile::core
                   SOURCES studio/studio_screenshot_test.cpp)
 target_compile_definitions(studio_screenshot_tests PRIVATE
   TOILE_STUDIO="$<TARGET_FILE:toile-studio>"
