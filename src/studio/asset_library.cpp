@@ -3,14 +3,11 @@
 #include <cstdlib>
 #include <map>
 
-#include <opencv2/imgproc.hpp>
-
 #include "studio/image_convert.hpp"
 #include "toile/catalog/catalog.hpp"
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
 #include "toile/image/image_io.hpp"
-#include "toile/mapping/procedural_fabric.hpp"
 #include "toile/mapping/sample_scene.hpp"
 
 namespace fs = std::filesystem;
@@ -176,16 +173,6 @@ std::unique_ptr<AssetLibrary> open_catalog_library(const fs::path& dir) {
 fs::path default_library_dir() {
   if (const char* env = std::getenv("TOILE_STUDIO_LIBRARY"); env && *env) return env;
   return catalog::default_catalog_dir();
-}
-
-QImage fabric_thumbnail(const FabricImage& fabric, int side) {
-  // Two repeats across, so that the swatch shows how the fabric tiles.
-  cv::Mat tiled;
-  cv::repeat(fabric.bgr, 2, 2, tiled);
-  const int s = std::min(tiled.cols, tiled.rows);
-  cv::Mat square = tiled(cv::Rect(0, 0, s, s)), out;
-  cv::resize(square, out, cv::Size(side, side), 0, 0, s > side ? cv::INTER_AREA : cv::INTER_CUBIC);
-  return to_qimage(out);
 }
 
 }  // namespace toile::studio

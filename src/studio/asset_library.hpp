@@ -68,7 +68,4 @@ std::unique_ptr<AssetLibrary> open_catalog_library(const std::filesystem::path& 
 /// catalog's own default (catalog::default_catalog_dir(): $TOILE_CATALOG, …).
 std::filesystem::path default_library_dir();
 
-/// A thumbnail of a fabric: a few repeats tiled, `side` pixels square.
-QImage fabric_thumbnail(const FabricImage& fabric, int side);
-
 }  // namespace toile::studio

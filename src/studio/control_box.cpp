@@ -202,12 +202,6 @@ ControlBox::ControlBox(StudioDocument* doc, QWidget* parent) : QWidget(parent), 
   refresh();
 }
 
-int ControlBox::mesh_rows() const {
-  return rows_->value();
-}
-int ControlBox::mesh_cols() const {
-  return cols_->value();
-}
 void ControlBox::set_mesh_size(int rows, int cols) {
   rows_->setValue(rows);
   cols_->setValue(cols);

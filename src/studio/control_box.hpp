@@ -26,8 +26,6 @@ class ControlBox : public QWidget {
   ControlBox(StudioDocument* doc, QWidget* parent = nullptr);
 
   /// Rows and columns the next generated mesh gets.
-  int mesh_rows() const;
-  int mesh_cols() const;
   void set_mesh_size(int rows, int cols);
   /// Generates the selected region's mesh with the rows and columns shown.
   void generate_mesh();

@@ -16,17 +16,6 @@ QImage to_qimage(const cv::Mat& bgr) {
   return out;
 }
 
-cv::Mat to_mat(const QImage& image) {
-  const QImage rgb = image.convertToFormat(QImage::Format_RGB888);
-  cv::Mat out(rgb.height(), rgb.width(), CV_8UC3);
-  for (int y = 0; y < rgb.height(); ++y) {
-    const cv::Mat row(1, rgb.width(), CV_8UC3, const_cast<uchar*>(rgb.constScanLine(y)));
-    cv::Mat dst = out.row(y);
-    cv::cvtColor(row, dst, cv::COLOR_RGB2BGR);
-  }
-  return out;
-}
-
 std::vector<QImage> image_pyramid(const cv::Mat& bgr, int min_side) {
   std::vector<QImage> levels{to_qimage(bgr)};
   cv::Mat level = bgr;

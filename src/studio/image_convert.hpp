@@ -1,5 +1,5 @@
 #pragma once
-// Between OpenCV's 8-bit BGR matrices (the core) and Qt's images (the views).
+// From OpenCV's 8-bit BGR matrices (the core) to Qt's images (the views).
 
 #include <vector>
 
@@ -10,9 +10,6 @@ namespace toile::studio {
 
 /// A deep copy of an 8-bit BGR matrix as a QImage (RGB888).
 QImage to_qimage(const cv::Mat& bgr);
-
-/// A QImage as an 8-bit BGR matrix (deep copy).
-cv::Mat to_mat(const QImage& image);
 
 /// An image and its halvings down to `min_side`, for drawing a large image
 /// at any zoom without rescaling all of it on every paint.

@@ -52,7 +52,6 @@ class MainWindow : public QMainWindow {
   FabricBar* fabric_bar() { return fabric_bar_; }
   ColorBar* color_bar() { return color_bar_; }
   StyleBar* style_bar() { return style_bar_; }
-  RecoveryStore& recovery() { return recovery_; }
 
   /// Opens a mapping document off the GUI thread; `loaded` follows. Errors
   /// are shown, and the current document stays.

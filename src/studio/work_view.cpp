@@ -586,11 +586,6 @@ void WorkView::close_draft() {
   emit message(tr("Region added: pick a fabric or a colour, bend its mesh with the mesh tool (M)"));
 }
 
-void WorkView::select_points(std::vector<int> points) {
-  selected_points_ = std::move(points);
-  viewport()->update();
-}
-
 void WorkView::nudge(cv::Point2f delta) {
   const RegionSpec* r = doc_->selected_region();
   if (!r || selected_points_.empty()) return;

@@ -56,7 +56,6 @@ class WorkView : public QGraphicsView {
   void close_draft();
   /// Mesh points selected for dragging (row-major indices).
   const std::vector<int>& selected_points() const { return selected_points_; }
-  void select_points(std::vector<int> points);
   /// Whether the last mesh drag was stopped short by a fold-over.
   bool last_drag_refused() const { return refused_; }
 
