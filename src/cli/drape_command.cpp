@@ -77,11 +77,18 @@ void write_renders(const fs::path& dir, const DrapeBody& body, const ClothModel&
 }
 
 // The garment to drape: by name from a pattern file (the first without a
-// name), or a built-in sample.
-Garment choose_garment(const DrapeJob& job, std::vector<std::string>& notes) {
+// name), or a built-in sample drafted to the body's measurements.
+Garment choose_garment(const DrapeJob& job, const DrapeBody& body,
+                       std::vector<std::string>& notes) {
   if (job.pattern.empty()) {
-    return make_sample_garment(job.garment.empty() ? std::string(kDefaultDrapeGarment)
-                                                   : job.garment);
+    const Measurements m = body_measurements(body);
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "drafted the sample to the body: bust %.0f, waist %.0f, hips %.0f cm", m.bust,
+                  m.waist, m.hip);
+    notes.push_back(line);
+    return make_sample_garment(
+        job.garment.empty() ? std::string(kDefaultDrapeGarment) : job.garment, m);
   }
   PatternFile file =
       load_pattern_file(catalog_file(job.pattern, catalog::Kind::kStyle, job.catalog));
@@ -140,18 +147,17 @@ int run_drape(const DrapeJob& job) {
   settings.solver.integrator = job.integrator;
   settings.stop_after = job.stop_after;
 
-  std::vector<std::string> notes;
-  const Garment garment = choose_garment(job, notes);
-  const std::string fabric = !job.fabric.empty()       ? job.fabric
-                             : !garment.fabric.empty() ? garment.fabric
-                                                       : std::string("cotton_shirting");
-  settings.fabric = drape_fabric(fabric, job.catalog);
-
   const DrapeBody body =
       job.body.empty() ? avatar_body(job.avatar.empty() ? kDefaultAvatarSize : job.avatar)
                        : load_body(job.body, job.import_options,
                                    job.landmarks.empty() ? std::nullopt
                                                          : std::optional<fs::path>(job.landmarks));
+  std::vector<std::string> notes;
+  const Garment garment = choose_garment(job, body, notes);
+  const std::string fabric = !job.fabric.empty()       ? job.fabric
+                             : !garment.fabric.empty() ? garment.fabric
+                                                       : std::string("cotton_shirting");
+  settings.fabric = drape_fabric(fabric, job.catalog);
 
   DrapeResult result;
   {

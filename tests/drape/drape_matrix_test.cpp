@@ -1,14 +1,18 @@
-// Issue 4's must-hold: every sample garment drapes on the built-in avatar and
-// on every real body with no particle inside the body, every seam closed
-// below 1 mm, at rest. The issue also asks for a 99th-percentile strain
-// below 10%; the bodices do not meet it yet (0.25–0.33, from the neckline
-// corners, docs/benchmarks.md), so the bound here is the one they meet, to
-// catch regressions. Slow (a dozen whole drapes): labelled `slow`, run by the
-// dev build only.
+// Issue 4's must-hold: every sample garment, drafted to the body as
+// `toile drape` drafts it, drapes on the built-in avatar and on every real
+// body with no particle inside the body, every seam closed below 1 mm, at
+// rest, where a garment belongs (not a heap on the head), and with the
+// 99th-percentile strain below 10%. The bodices do not meet that last bound
+// yet: the dress measures 0.09–0.11 and the T-shirt 0.14–0.19
+// (docs/benchmarks.md, "Draping"), so their bound here is one they meet (0.25),
+// to catch regressions. Slow (a dozen whole drapes): labelled `slow`, run by
+// the dev build only.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -40,13 +44,26 @@ TEST_P(DrapeMatrix, ClosedOutsideAndUnstrained) {
     GTEST_SKIP() << (kBodies / body_name)
                  << " is absent (../shared/data is not beside the project)";
   }
-  const DrapeResult r = drape(make_sample_garment(garment_name), body(body_name), {});
+  const DrapeBody& b = body(body_name);
+  const DrapeResult r = drape(make_sample_garment(garment_name, body_measurements(b)), b, {});
   EXPECT_TRUE(r.report.sewn);
   EXPECT_LT(r.report.seam_gap_max_mm, 1.0);
   EXPECT_EQ(r.report.penetrating_particles, 0)
       << "deepest " << r.report.penetration_max_mm << " mm";
-  EXPECT_LT(r.report.strain_p99, 0.40);
+  const bool skirt = garment_name.find("skirt") != std::string::npos;
+  EXPECT_LT(r.report.strain_p99, skirt ? 0.10 : 0.25);
   EXPECT_TRUE(r.report.at_rest) << "max speed " << r.report.max_speed << " m/s";
+  // Worn: a skirt spans the hips, a bodice hangs from the shoulders past the
+  // waist; nothing rises above the neck.
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const Eigen::Vector3d& p : r.cloth.positions) {
+    low = std::min(low, p.y());
+    high = std::max(high, p.y());
+  }
+  const Landmarks& l = b.landmarks;
+  EXPECT_LT(low, l.at("hips").y());
+  EXPECT_LT(high, l.at("neck").y());
+  EXPECT_GT(high, skirt ? l.at("waist").y() : l.at("bust").y());
 }
 
 INSTANTIATE_TEST_SUITE_P(SamplesOnBodies, DrapeMatrix,

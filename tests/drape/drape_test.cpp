@@ -51,6 +51,31 @@ TEST(BodyAnchor, SitsOnTheNearestTriangleLiftedAlongItsNormal) {
   EXPECT_NEAR((anchor_position(m, b) - V(6, 0, 0)).norm(), 0.0, 1e-12);
 }
 
+// The avatar of size women-38 is made from 88/72/96 cm (avatar.cpp's size
+// table): a sample drafted to it gets those girths back (bust: the chest
+// under the arms where that is fuller), and lengths a standing woman has.
+TEST(BodyMeasurements, ComeFromTheLandmarks) {
+  const Measurements m = body_measurements(avatar_body("women-38"));
+  EXPECT_GE(m.bust, 87.0);
+  EXPECT_LE(m.bust, 92.0);
+  EXPECT_NEAR(m.waist, 72.0, 2.0);
+  EXPECT_NEAR(m.hip, 96.0, 2.0);
+  EXPECT_NEAR(m.height, 168.0, 3.0);
+  EXPECT_GT(m.shoulder_width, 36.0);  // over the back: longer than straight across
+  EXPECT_LT(m.shoulder_width, 48.0);
+  EXPECT_GE(m.shoulder_slope, 1.0);
+  EXPECT_LE(m.shoulder_slope, 8.0);
+  EXPECT_GT(m.waist_length, 30.0);
+  EXPECT_LT(m.waist_length, 45.0);
+  EXPECT_GE(m.armhole_depth, Measurements{}.armhole_depth);
+  EXPECT_GT(m.upper_arm, 22.0);
+  EXPECT_LT(m.upper_arm, 36.0);
+  // A bigger size drafts bigger.
+  const Measurements big = body_measurements(avatar_body("women-46"));
+  EXPECT_GT(big.bust, m.bust + 10);
+  EXPECT_GT(big.hip, m.hip + 10);
+}
+
 // Every sample starts outside the avatar: front pieces in front of it and
 // back pieces behind (on average: a wide hem wraps round the sides), sleeves
 // beside the arms.

@@ -27,10 +27,11 @@ ClothModel hanging_square(int n = 21) {
 }
 
 // The largest strain (l − l0)/l0 over the structural and shear springs.
+// Over the structural springs, the ones Provot's correction limits.
 double max_strain(const ClothModel& m, const std::vector<Eigen::Vector3d>& x) {
   double strain = 0.0;
   for (const Spring& s : m.springs) {
-    if (s.kind != SpringKind::kStructural && s.kind != SpringKind::kShear) continue;
+    if (s.kind != SpringKind::kStructural) continue;
     strain = std::max(strain, (x[s.b] - x[s.a]).norm() / s.rest_length - 1.0);
   }
   return strain;

@@ -338,6 +338,27 @@ void add_section_points(Landmarks& l, const std::string& name, const Contour& c,
   l.girths_cm[name] = 100 * convex_hull_perimeter(c.points);
 }
 
+// The highest point of the body's surface straight below (x, ·, z) that
+// lies lower than `below_y`: where a vertical line first meets the body
+// from above. Nothing there: none.
+std::optional<Vector3d> surface_top(const TriangleMesh& mesh, double x, double z, double below_y) {
+  std::optional<Vector3d> best;
+  for (const auto& t : mesh.triangles) {
+    const Vector3d& a = mesh.positions[static_cast<size_t>(t[0])];
+    const Vector3d& b = mesh.positions[static_cast<size_t>(t[1])];
+    const Vector3d& c = mesh.positions[static_cast<size_t>(t[2])];
+    // Barycentric coordinates of (x, z) in the triangle's projection on xz.
+    const double det = (b.x() - a.x()) * (c.z() - a.z()) - (c.x() - a.x()) * (b.z() - a.z());
+    if (std::abs(det) < 1e-14) continue;
+    const double u = ((x - a.x()) * (c.z() - a.z()) - (c.x() - a.x()) * (z - a.z())) / det;
+    const double v = ((b.x() - a.x()) * (z - a.z()) - (x - a.x()) * (b.z() - a.z())) / det;
+    if (u < 0 || v < 0 || u + v > 1) continue;
+    const double y = a.y() + u * (b.y() - a.y()) + v * (c.y() - a.y());
+    if (y < below_y && (!best || y > best->y())) best = Vector3d(x, y, z);
+  }
+  return best;
+}
+
 }  // namespace
 
 const Eigen::Vector3d& Landmarks::at(const std::string& name) const {
@@ -506,6 +527,62 @@ Landmarks find_landmarks(const TriangleMesh& body) {
         Vector3d(where.x(), level_y(k), where.y());
   }
 
+  // Across the back: a tape from shoulder point to shoulder point over the
+  // back, along the section at the lower shoulder point's level.
+  {
+    const Vector3d& left = result.points["shoulder_left"];
+    const Vector3d& right = result.points["shoulder_right"];
+    const double y = std::min(left.y(), right.y());
+    const auto section = sections.torso(y);
+    if (!section) not_a_body("no torso section at the shoulders");
+    const std::vector<Vector2d>& pts = section->points;
+    auto nearest = [&](const Vector3d& p) {
+      size_t best = 0;
+      for (size_t i = 1; i < pts.size(); ++i)
+        if ((pts[i] - Vector2d(p.x(), p.z())).squaredNorm() <
+            (pts[best] - Vector2d(p.x(), p.z())).squaredNorm())
+          best = i;
+      return best;
+    };
+    // The two arcs between the shoulder points; the back's lies farther back (−z).
+    const size_t a = nearest(left), b = nearest(right);
+    double length[2] = {0, 0}, depth[2] = {0, 0};
+    int count[2] = {0, 0};
+    for (size_t i = a; i != b; i = (i + 1) % pts.size()) {
+      length[0] += (pts[(i + 1) % pts.size()] - pts[i]).norm();
+      depth[0] += pts[i].y(), ++count[0];
+    }
+    for (size_t i = b; i != a; i = (i + 1) % pts.size()) {
+      length[1] += (pts[(i + 1) % pts.size()] - pts[i]).norm();
+      depth[1] += pts[i].y(), ++count[1];
+    }
+    const bool first_is_back =
+        count[0] > 0 && (count[1] == 0 || depth[0] / count[0] < depth[1] / count[1]);
+    result.girths_cm["across_back"] = 100 * length[first_is_back ? 0 : 1];
+  }
+
+  // The shoulder line on top of each shoulder: its inner end just beside the
+  // neck (the high point shoulder of pattern cutting, where a bodice's
+  // shoulder seam meets its neckline) and its middle halfway from there to
+  // the shoulder point, where a strap or a shoulder seam rests.
+  for (int side : {1, -1}) {
+    const std::string suffix = side > 0 ? "_left" : "_right";
+    const Vector3d& shoulder = result.points["shoulder" + suffix];
+    const Contour& neck = torso_at(neck_k);
+    const double neck_side = cx + side * (sections.reach(neck, side) + 0.005 * H);
+    auto top_at = [&](double x, const char* what) {
+      const double z = neck.centroid3.z() + (x - neck_side) / (shoulder.x() - neck_side) *
+                                                (shoulder.z() - neck.centroid3.z());
+      const auto top = surface_top(body, x, z, level_y(neck_k));
+      if (!top)
+        not_a_body(std::string("no ") + what + " on the " + (side > 0 ? "left" : "right") +
+                   " shoulder");
+      return *top;
+    };
+    result.points["neck_shoulder" + suffix] = top_at(neck_side, "high point");
+    result.points["mid_shoulder" + suffix] = top_at(0.5 * (neck_side + shoulder.x()), "top");
+  }
+
   // Bust: going down from the armpits, the first peak of the torso's front
   // (its most forward point per level) that stands out over ±1.2% of the
   // height; a ribcage or belly lower down can be more forward than a small
@@ -541,6 +618,14 @@ Landmarks find_landmarks(const TriangleMesh& body) {
              static_cast<int>(std::max_element(fronts.begin(), fronts.end()) - fronts.begin());
   const double bust_front = front_of(bust_k);
   add_section_points(result, "bust", torso_at(bust_k), level_y(bust_k));
+  // Chest: the fullest torso section from the bust up to the armpits, a
+  // tape under the arms. A bodice must pass round it as well as the bust;
+  // on many bodies (shoulder blades, the arms' roots) it is the larger.
+  {
+    double chest = 0;
+    for (int k = bust_k; k < armpit_low_k; ++k) chest = std::max(chest, girth(k));
+    result.girths_cm["chest"] = 100 * chest;
+  }
 
   // Waist: the narrowest section between crotch and bust.
   const double lower_span = level_y(bust_k) - crotch_y;
@@ -724,6 +809,12 @@ Landmarks find_landmarks(const TriangleMesh& body) {
     const ArmSection& b = line[after];
     const double t = (elbow_arc - a.arc) / std::max(b.arc - a.arc, 1e-12);
     result.points["elbow" + suffix] = a.centre + t * (b.centre - a.centre);
+    // The upper arm's girth: its fullest section from the armpit to the
+    // elbow, the fuller arm's.
+    double upper_arm = 0;
+    for (size_t i = 2; i < after; ++i) upper_arm = std::max(upper_arm, line[i].girth);
+    double& fullest = result.girths_cm["upper_arm"];
+    fullest = std::max(fullest, 100 * upper_arm);
   }
   return result;
 }

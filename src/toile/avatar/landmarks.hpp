@@ -18,7 +18,9 @@ namespace toile {
 struct Landmarks {
   std::map<std::string, Eigen::Vector3d> points;  ///< m, in the body's frame
   /// cm: "neck", "bust", "underbust", "waist", "hips", each the tape girth
-  /// (convex hull perimeter) of the torso's cross-section at its landmark.
+  /// (convex hull perimeter) of the torso's cross-section at its landmark,
+  /// "chest", the fullest torso section from the bust up to the armpits, and
+  /// "upper_arm", the fuller arm's fullest section from armpit to elbow.
   std::map<std::string, double> girths_cm;
 
   /// The named point; InputError listing the names when it is missing.
@@ -35,7 +37,8 @@ struct Landmarks {
 /// the widest below the waist; underbust: where the front leaves the ribcage
 /// under the bust; neck: the narrowest above the shoulders; shoulders: the
 /// corner of the front outline between arm and shoulder slope (acromion);
-/// wrists: the thinnest sections across the arm near its end, elbows 55% of
+/// mid-shoulders: the top of each shoulder halfway from the neck's side to
+/// the shoulder point; wrists: the thinnest sections across the arm near its end, elbows 55% of
 /// the way from shoulder to wrist; knees and ankles: the thinnest leg
 /// sections at 25–32% and 3.5–12% of the height. Axis points ("neck",
 /// "bust", "underbust", "waist", "hips", "crotch", elbows, wrists, knees,

@@ -1,5 +1,7 @@
 #include "toile/drape/body.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "toile/avatar/avatar.hpp"
@@ -80,6 +82,40 @@ Eigen::Vector3d anchor_position(const TriangleMesh& body, const BodyAnchor& anch
       anchor.barycentric[1] * body.positions[static_cast<std::size_t>(v[1])] +
       anchor.barycentric[2] * body.positions[static_cast<std::size_t>(v[2])];
   return on_surface + anchor.normal_offset * triangle_normal(body, anchor.triangle);
+}
+
+Measurements body_measurements(const DrapeBody& body) {
+  const Landmarks& l = body.landmarks;
+  auto girth = [&](const std::string& name) {
+    const auto g = l.girths_cm.find(name);
+    if (g == l.girths_cm.end()) throw InputError(body.source + ": no " + name + " girth");
+    return g->second;
+  };
+  // Heights (cm) of a landmark, or of a left/right pair's middle.
+  auto y = [&](const std::string& name) { return 100 * l.at(name).y(); };
+  auto pair_y = [&](const std::string& name) {
+    return 0.5 * (y(name + "_left") + y(name + "_right"));
+  };
+  // The bodice's top: the shoulder line's end at the neck.
+  const double neck_point_y = pair_y("neck_shoulder");
+  Measurements m;
+  m.height = 100 * mesh_bounds(body.mesh).sizes().y();
+  m.bust = std::max(girth("bust"), l.girths_cm.contains("chest") ? girth("chest") : 0.0);
+  m.waist = girth("waist");
+  m.hip = girth("hips");
+  m.neck = girth("neck");
+  m.upper_arm = girth("upper_arm");
+  m.waist_to_hip = y("waist") - y("hips");
+  m.waist_to_knee = y("waist") - pair_y("knee");
+  // A tape over the back, not the straight distance: the back of a bodice
+  // goes round the shoulder blades.
+  m.shoulder_width = girth("across_back");
+  m.shoulder_slope = std::clamp(neck_point_y - pair_y("shoulder"), 1.0, 8.0);
+  // At least the standard block's: a body whose armpit landmark sits high
+  // (where arm and torso part) would get an armhole no sleeve fits.
+  m.armhole_depth = std::max(neck_point_y - pair_y("armpit") + 2, Measurements{}.armhole_depth);
+  m.waist_length = neck_point_y - y("waist");
+  return m;
 }
 
 }  // namespace toile

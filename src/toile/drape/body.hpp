@@ -15,6 +15,7 @@
 #include "toile/avatar/landmarks.hpp"
 #include "toile/mesh/mesh_io.hpp"
 #include "toile/mesh/triangle_mesh.hpp"
+#include "toile/pattern/sample_garments.hpp"
 
 namespace toile {
 
@@ -35,6 +36,18 @@ DrapeBody load_body(const std::filesystem::path& file, const ImportOptions& opti
 
 /// The built-in avatar of a named size (avatar_sizes()) with its landmarks.
 DrapeBody avatar_body(std::string_view size);
+
+/// The measurements (cm) to draft a built-in sample garment to for this body
+/// (make_sample_garment), as a made-to-measure draft takes them from the
+/// landmarks: bust the larger of the bust and chest girths (a bodice must
+/// pass round both), waist and hip girths, neck girth, shoulder width
+/// over the back between the shoulder points, lengths from the landmarks'
+/// heights (from the shoulder line's end at the neck: the waist length, the
+/// shoulder slope to the shoulder points, clamped to 1–8 cm, and the
+/// armhole, 2 cm below the armpit).
+/// The upper arm's girth is the fuller arm's.
+/// InputError when a landmark it needs is missing (a side file may drop none).
+Measurements body_measurements(const DrapeBody& body);
 
 /// A point fixed in the local frame of a body triangle: barycentric
 /// coordinates on it, then a distance along its normal (m). It moves with

@@ -210,6 +210,7 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   MergedCloth merged = merge_sewn_pieces(model);
   SolverSettings settle_settings = stepping;
   settle_settings.drag = settings.settle_drag;
+  settle_settings.substeps = std::max(stepping.substeps, settings.settle_substeps);
   ClothSolver solver(merged.model, settings.fabric, settle_settings);
   solver.add_collider(collider);
   for (int step = 1; step <= settings.max_settle_steps; ++step) {

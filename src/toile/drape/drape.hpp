@@ -38,15 +38,23 @@ enum class DrapeStage { kArranged, kSewn, kDraped };
 struct DrapeSettings {
   double grid_cm = 2.0;  ///< particle spacing; the draping default of commercial tools
   FabricProperties fabric = fabric_preset("cotton_shirting");
-  /// The solver, with Provot's length correction capped at 10 passes per
-  /// substep: where a garment cannot fit without stretching (a neckline
-  /// corner) the correction cannot converge, and 100 passes cost ten times
-  /// the time for no better shape (docs/benchmarks.md, "Draping").
+  /// The solver for sewing, with one pass of Provot's length correction per
+  /// substep: the substeps, not the passes, keep the cloth from stretching
+  /// (see settle_substeps), and a pass costs as much as a substep's XPBD
+  /// projection (docs/benchmarks.md, "Draping").
   SolverSettings solver = [] {
     SolverSettings s;
-    s.length_correction_iterations = 10;
+    s.length_correction_iterations = 1;
     return s;
   }();
+  /// Substeps per step while settling (at least solver.substeps). At rest,
+  /// XPBD with one iteration per substep leaves each spring of a hanging
+  /// column stretched by about 2 h² g per particle hanging below it (h the
+  /// substep): for a dress of 50 rows at 2 cm, 14% at 10 substeps of 1/60 s
+  /// and 0.9% at 40, where its stretch under its own weight is 0.4%. Sewing
+  /// needs no such accuracy, and its seam springs, stiff for the small
+  /// particles, would move them faster at small substeps.
+  int settle_substeps = 40;
   SewingSettings sewing;
   /// m: while sewing, seam pairs closer than this are held closed
   /// (SolverSettings::seam_capture). On a body, cloth pressed against it

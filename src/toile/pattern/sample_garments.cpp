@@ -117,7 +117,7 @@ Piece bodice(const std::string& name, PieceSide side, const Measurements& m, dou
   const double hip_y = waist_y - m.waist_to_hip;
   const double half_shoulder = m.shoulder_width / 2 - 1.5;
   const double half_neck = m.neck / 6 + 1;
-  const double shoulder_y = length - 3;  // shoulder slope
+  const double shoulder_y = length - m.shoulder_slope;
   std::vector<Vec2> right_side{{c + half_bust, underarm}};
   if (waist_y > 0) right_side.insert(right_side.begin(), Vec2(c + half_waist, waist_y));
   if (hip_y > 0) right_side.insert(right_side.begin(), Vec2(c + half_hip, hip_y));
@@ -136,6 +136,27 @@ Piece bodice(const std::string& name, PieceSide side, const Measurements& m, dou
   return o.close(name, "left_side", side, left_side);
 }
 
+// A bodice front held by the middle of each shoulder seam at the top of
+// the wearer's shoulder: the bodice hangs from there. (The shoulder seam's
+// outer end is no place for it: a cut-in armhole ends short of the
+// wearer's shoulder point.) Seen from outside, the front's +x end is the
+// wearer's left.
+std::vector<ConstraintPoint> shoulder_constraints(const Piece& front) {
+  auto middle = [&](const std::string& edge_name) -> Vec2 {
+    return 0.5 * (vertex(front, edge_name, false) + vertex(front, edge_name, true));
+  };
+  return {{"front", middle("right_shoulder"), "mid_shoulder_left"},
+          {"front", middle("left_shoulder"), "mid_shoulder_right"}};
+}
+
+// The seams of a bodice front and back: the sides and the shoulders.
+std::vector<Seam> bodice_seams(const Piece& front, const Piece& back) {
+  return {seam(front, "right_side", back, "left_side"),
+          seam(front, "left_side", back, "right_side"),
+          seam(front, "right_shoulder", back, "left_shoulder"),
+          seam(front, "left_shoulder", back, "right_shoulder")};
+}
+
 Garment sleeveless_dress(const Measurements& m) {
   Garment g;
   g.name = "sleeveless_dress";
@@ -149,12 +170,8 @@ Garment sleeveless_dress(const Measurements& m) {
   }
   const Piece& front = g.pieces[0];
   const Piece& back = g.pieces[1];
-  g.seams = {seam(front, "right_side", back, "left_side"),
-             seam(front, "left_side", back, "right_side"),
-             seam(front, "right_shoulder", back, "left_shoulder"),
-             seam(front, "left_shoulder", back, "right_shoulder")};
-  g.constraints = {{"front", vertex(front, "right_shoulder", false), "shoulder_left"},
-                   {"front", vertex(front, "left_shoulder", true), "shoulder_right"}};
+  g.seams = bodice_seams(front, back);
+  g.constraints = shoulder_constraints(front);
   return g;
 }
 
@@ -201,18 +218,15 @@ Garment tshirt(const Measurements& m) {
   const Piece& back = g.pieces[1];
   const Piece& ls = g.pieces[2];
   const Piece& rs = g.pieces[3];
-  g.seams = {seam(front, "right_side", back, "left_side"),
-             seam(front, "left_side", back, "right_side"),
-             seam(front, "right_shoulder", back, "left_shoulder"),
-             seam(front, "left_shoulder", back, "right_shoulder"),
-             seam(front, "right_armhole", ls, "cap_left"),
-             seam(back, "left_armhole", ls, "cap_right"),
-             seam(front, "left_armhole", rs, "cap_right"),
-             seam(back, "right_armhole", rs, "cap_left"),
-             seam(ls, "left_underarm", ls, "right_underarm"),
-             seam(rs, "left_underarm", rs, "right_underarm")};
-  g.constraints = {{"front", vertex(front, "right_shoulder", false), "shoulder_left"},
-                   {"front", vertex(front, "left_shoulder", true), "shoulder_right"}};
+  g.seams = bodice_seams(front, back);
+  const std::vector<Seam> sleeves = {seam(front, "right_armhole", ls, "cap_left"),
+                                     seam(back, "left_armhole", ls, "cap_right"),
+                                     seam(front, "left_armhole", rs, "cap_right"),
+                                     seam(back, "right_armhole", rs, "cap_left"),
+                                     seam(ls, "left_underarm", ls, "right_underarm"),
+                                     seam(rs, "left_underarm", rs, "right_underarm")};
+  g.seams.insert(g.seams.end(), sleeves.begin(), sleeves.end());
+  g.constraints = shoulder_constraints(front);
   return g;
 }
 

@@ -23,6 +23,7 @@ struct Measurements {
   double waist_to_hip = 20;    ///< vertical
   double waist_to_knee = 58;   ///< vertical
   double shoulder_width = 38;  ///< across the back, shoulder point to shoulder point
+  double shoulder_slope = 3;   ///< drop from the shoulder at the neck to the shoulder point
   double neck = 35;            ///< neck circumference
   double armhole_depth = 20;   ///< shoulder to underarm, vertical
   double waist_length = 40;    ///< shoulder (at the neck) to waist, vertical

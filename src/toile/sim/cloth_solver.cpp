@@ -97,7 +97,11 @@ ClothSolver::ClothSolver(const ClothModel& model, const FabricProperties& fabric
   for (std::size_t i = 0; i < active.size(); ++i) {
     const Spring& s = active[i];
     const double k = spring_stiffness(s, fabric, settings.seam_stiffness);
-    const bool limited = s.kind == SpringKind::kStructural || s.kind == SpringKind::kShear;
+    // Provot limits the structural springs only. A woven fabric drapes over
+    // a doubly curved body by shearing (its yarns scissor, to 30° and more,
+    // at little force); a shear spring capped at τc would cap the shear
+    // angle near 11° and leave the stretch to the structural springs.
+    const bool limited = s.kind == SpringKind::kStructural;
     springs_[next[colors[i]]++] = {s.a, s.b, s.rest_length, k, 1.0 / (k * h * h), limited};
   }
 
@@ -203,7 +207,7 @@ void ClothSolver::project_springs(double h) {
   });
 }
 
-// Provot 1995: passes over the structural and shear springs until none is
+// Provot 1995: passes over the structural springs until none is
 // longer than (1 + τc)·l0, or the iteration cap.
 void ClothSolver::correct_lengths() {
   auto& x = state_.positions;

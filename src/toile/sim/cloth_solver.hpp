@@ -128,7 +128,7 @@ class ClothSolver {
     double rest_length;  // m
     double stiffness;    // N/m
     double alpha_tilde;  // XPBD: compliance / h² = 1 / (stiffness · h²) (1/kg)
-    bool limited;        // structural or shear: subject to Provot's correction
+    bool limited;        // structural: subject to Provot's correction
   };
   struct SeamLink {
     int a, b;
