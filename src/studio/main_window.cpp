@@ -172,6 +172,12 @@ void MainWindow::build_docks() {
   fabric_window_ = new FabricWindow(&doc_);
   QDockWidget* fabric_dock = dock(tr("Fabric"), fabric_window_, Qt::RightDockWidgetArea, "fabric");
   splitDockWidget(control_dock, fabric_dock, Qt::Vertical);
+  // Every edit, as Photoshop's History panel lists them: click one to go back to it.
+  auto* history = new QUndoView(doc_.undo_stack());
+  history->setEmptyLabel(tr("Opened"));
+  QDockWidget* history_dock = dock(tr("History"), history, Qt::RightDockWidgetArea, "history");
+  tabifyDockWidget(fabric_dock, history_dock);
+  fabric_dock->raise();
 
   fabric_bar_ = new FabricBar(library_.get());
   fabric_bar_->setMinimumHeight(118);
