@@ -2,8 +2,10 @@
 // platform: a region drawn by clicks and closed, a mesh generated, points
 // dragged (singly, with falloff, into a fold-over), fabrics and colours
 // picked; undo and redo restore every state exactly; save and reopen give
-// the same document; autosave writes the recovery file; export writes the
-// full-resolution result; a drag on a 12-megapixel photo shows previews and
+// the same document; autosave writes the recovery file, a crash's file is
+// offered at start, closing asks about unsaved work; export writes the
+// full-resolution result; dropped images become catalog fabrics; the snap
+// tool outlines the dress; a drag on a 12-megapixel photo shows previews and
 // the full result after release.
 
 #include <filesystem>
@@ -442,6 +444,34 @@ class StudioGuiTest : public QObject {
     QVERIFY(!fs::exists(tmp_->path() / "recovery" / "recovery-99999999.xml"));
     recovered.document().undo_stack()->setClean();
     recovered.renderer().wait_idle();
+  }
+
+  void closing_with_unsaved_changes_asks_first() {
+    draw_region();
+    const fs::path rec =
+        tmp_->path() / "recovery" /
+        ("recovery-" + std::to_string(QCoreApplication::applicationPid()) + ".xml");
+    QTRY_VERIFY_WITH_TIMEOUT(fs::exists(rec), 5000);
+    QMessageBox::StandardButton reply = QMessageBox::Cancel;
+    QString question;
+    QTimer answer;
+    connect(&answer, &QTimer::timeout, [&] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        question = box->text();
+        box->button(reply)->click();
+      }
+    });
+    answer.start(20);
+    // Cancel: the window stays, with its work.
+    QVERIFY(!window_->close());
+    QVERIFY(question.contains("not saved"));
+    QVERIFY(window_->isVisible());
+    QCOMPARE(doc().doc().regions.size(), 1u);
+    QVERIFY(fs::exists(rec));
+    // Discard: it closes, and a clean exit leaves no recovery file.
+    reply = QMessageBox::Discard;
+    QVERIFY(window_->close());
+    QVERIFY(!fs::exists(rec));
   }
 
   void large_photo_drag_previews_then_renders_full() {
