@@ -1,4 +1,5 @@
-// Issue 4's speed goal: the sample sleeveless dress, sewn and draped until at
+// Issue 4's speed goal: the sample sleeveless dress (drafted to the body),
+// sewn and draped until at
 // rest, on a body of about 50k triangles (the GarmentCode mean female,
 // 47,500) and on the built-in avatar, at the default 2 cm particle spacing
 // and at the 1 cm detail setting. Wall time of drape() alone (the body and
@@ -37,7 +38,8 @@ void drape_dress(benchmark::State& state, bool real, double grid_cm, bool octree
     state.SkipWithError("../shared/data is absent");
     return;
   }
-  const Garment dress = make_sample_garment("sleeveless_dress");
+  // Drafted to the body, as `toile drape` drafts its samples.
+  const Garment dress = make_sample_garment("sleeveless_dress", body_measurements(*b));
   DrapeSettings settings;
   settings.grid_cm = grid_cm;
   settings.collider.use_octree = octree;
