@@ -221,23 +221,21 @@ void MainWindow::build_actions() {
     if (!f.isEmpty()) open_document(f.toStdString());
   });
   QAction* save = action("save", tr("Save"), QKeySequence::Save, [this] {
-    if (doc_.file().empty()) {
-      const QString f = QFileDialog::getSaveFileName(this, tr("Save mapping document"), {},
-                                                     tr("Mapping documents (*.xml)"));
-      if (!f.isEmpty()) save_to(f.toStdString());
-    } else {
+    if (!doc_.file().empty()) {
       save_to(doc_.file());
+    } else if (const std::optional<fs::path> f = ask_save_path()) {
+      save_to(*f);
     }
   });
   QAction* save_as = action({}, tr("Save As…"), QKeySequence::SaveAs, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Save mapping document"),
-                                                   q(doc_.file()), tr("Mapping documents (*.xml)"));
-    if (!f.isEmpty()) save_to(f.toStdString());
+    if (const std::optional<fs::path> f = ask_save_path()) save_to(*f);
   });
   QAction* exp = action("export", tr("Export result…"), QKeySequence(tr("Ctrl+E")), [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export the mapped photo"), {},
-                                                   tr("PNG (*.png);;JPEG (*.jpg *.jpeg)"));
-    if (!f.isEmpty()) export_to(f.toStdString());
+    QString f = QFileDialog::getSaveFileName(this, tr("Export the mapped photo"), {},
+                                             tr("PNG (*.png);;JPEG (*.jpg *.jpeg)"));
+    if (f.isEmpty()) return;
+    if (QFileInfo(f).suffix().isEmpty()) f += ".png";
+    export_to(f.toStdString());
   });
   file->addActions({new_doc, open});
   recent_menu_ = file->addMenu(tr("Open recent"));
@@ -424,6 +422,7 @@ void MainWindow::open_document(const fs::path& file) {
 }
 
 void MainWindow::new_document(const fs::path& photo, const std::string& href) {
+  suggested_file_.clear();
   Loaded l;
   l.photo_file = fs::absolute(photo);
   l.doc.photo_href = href.empty() ? l.photo_file.generic_string() : href;
@@ -451,6 +450,8 @@ void MainWindow::open_photo(const PhotoAsset& photo) {
     open_document(doc);
   } else {
     new_document(photo.file, photo.href);
+    // Saved there, the photo's document reopens from the Style bar.
+    suggested_file_ = doc;
   }
 }
 
@@ -518,6 +519,15 @@ void MainWindow::rebuild_recent_menu() {
   recent_menu_->setEnabled(!recent.isEmpty());
 }
 
+std::optional<fs::path> MainWindow::ask_save_path() {
+  const fs::path start = doc_.file().empty() ? suggested_file_ : doc_.file();
+  QString f = QFileDialog::getSaveFileName(this, tr("Save mapping document"), q(start),
+                                           tr("Mapping documents (*.xml)"));
+  if (f.isEmpty()) return std::nullopt;
+  if (QFileInfo(f).suffix().isEmpty()) f += ".xml";
+  return f.toStdString();
+}
+
 bool MainWindow::confirm_discard() {
   if (!doc_.modified()) return true;
   const auto answer = QMessageBox::question(
@@ -527,14 +537,9 @@ bool MainWindow::confirm_discard() {
       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Save) {
-    fs::path target = doc_.file();
-    if (target.empty()) {
-      const QString f = QFileDialog::getSaveFileName(this, tr("Save mapping document"), {},
-                                                     tr("Mapping documents (*.xml)"));
-      if (f.isEmpty()) return false;
-      target = f.toStdString();
-    }
-    return save_to(target);
+    if (!doc_.file().empty()) return save_to(doc_.file());
+    const std::optional<fs::path> f = ask_save_path();
+    return f && save_to(*f);
   }
   return true;
 }

@@ -100,6 +100,8 @@ class MainWindow : public QMainWindow {
   void add_recent(const std::filesystem::path& file);
   void rebuild_recent_menu();
   bool confirm_discard();
+  // Asks where to save the document (.xml added when no extension is given).
+  std::optional<std::filesystem::path> ask_save_path();
   void offer_recovery();
   void autosave();
   void pick_fabric(const FabricAsset& fabric);
@@ -134,6 +136,7 @@ class MainWindow : public QMainWindow {
 
   std::uint64_t last_requested_ = 0;
   std::optional<std::filesystem::path> screenshot_;
+  std::filesystem::path suggested_file_;  // where an untitled document of a catalog photo belongs
   bool loaded_once_ = false;
 };
 
