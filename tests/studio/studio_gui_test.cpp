@@ -5,7 +5,8 @@
 // the same document; autosave writes the recovery file, a crash's file is
 // offered at start, closing asks about unsaved work; export writes the
 // full-resolution result; dropped images become catalog fabrics; the snap
-// tool outlines the dress; a drag on a 12-megapixel photo shows previews and
+// tool outlines the dress; zoom fits and goes to 100%; holding '\' and the
+// split line show the original photo; a drag on a 12-megapixel photo shows previews and
 // the full result after release.
 
 #include <filesystem>
@@ -444,6 +445,58 @@ class StudioGuiTest : public QObject {
     QVERIFY(!fs::exists(tmp_->path() / "recovery" / "recovery-99999999.xml"));
     recovered.document().undo_stack()->setClean();
     recovered.renderer().wait_idle();
+  }
+
+  void zoom_fit_and_actual_size() {
+    view()->fit();
+    const double fitted = view()->zoom();
+    // The whole photo is in view, and fills it along one side.
+    const QRect shown = view()->mapFromScene(view()->sceneRect()).boundingRect();
+    QVERIFY(view()->viewport()->rect().contains(shown));
+    QVERIFY(shown.height() > view()->viewport()->height() * 0.85 ||
+            shown.width() > view()->viewport()->width() * 0.85);
+    view()->actual_size();
+    QCOMPARE(view()->zoom(), 1.0);
+    // The wheel zooms in about the cursor.
+    const QPoint centre = view()->viewport()->rect().center();
+    QWheelEvent wheel(centre, view()->viewport()->mapToGlobal(centre), {}, {0, 240}, Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(view()->viewport(), &wheel);
+    QVERIFY(view()->zoom() > 1.3);
+    view()->fit();
+    QCOMPARE(view()->zoom(), fitted);
+  }
+
+  void compare_shows_the_original() {
+    draw_region();
+    window_->fabric_bar()->pick(0);
+    wait_rendered();
+    doc().select(-1);  // no tinted selection over the region
+    view()->set_show_regions(false);
+    // Mean saturation of the view at a photo point: the mapped plaid is
+    // coloured, the photo's dress white.
+    auto saturation = [&](cv::Point2f p) {
+      QCoreApplication::processEvents();
+      const QImage shot = view()->viewport()->grab().toImage();
+      const QPoint c = at(p);
+      double sum = 0;
+      int n = 0;
+      for (int dy = -12; dy <= 12; dy += 3)
+        for (int dx = -12; dx <= 12; dx += 3, ++n)
+          sum += shot.pixelColor(c + QPoint(dx, dy)).hsvSaturationF();
+      return sum / n;
+    };
+    const cv::Point2f left(340, 600), right(430, 600);  // either side of the photo's middle
+    const double mapped = saturation(left);
+    QVERIFY(mapped > 0.2);
+    QTest::keyPress(view(), Qt::Key_Backslash);
+    QVERIFY(saturation(left) < 0.08);  // held: the original
+    QTest::keyRelease(view(), Qt::Key_Backslash);
+    QCOMPARE(saturation(left), mapped);
+    // Split at the middle: mapped on the left, the original on the right.
+    view()->set_split(true);
+    QCOMPARE(saturation(left), mapped);
+    QVERIFY(saturation(right) < 0.08);
   }
 
   void closing_with_unsaved_changes_asks_first() {
