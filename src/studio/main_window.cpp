@@ -251,7 +251,8 @@ void MainWindow::build_actions() {
   undo_->setShortcut(QKeySequence::Undo);
   redo_ = doc_.undo_stack()->createRedoAction(this, tr("Redo"));
   redo_->setIcon(theme::icon("redo"));
-  redo_->setShortcut(QKeySequence::Redo);
+  // Both conventions, whatever the platform's own: designers come from either.
+  redo_->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
   edit->addActions({undo_, redo_});
   edit->addSeparator();
   QAction* snap_sel = action("snap", tr("Snap region to garment"), QKeySequence(tr("Ctrl+G")),

@@ -5,7 +5,8 @@
 // the same document; autosave writes the recovery file, a crash's file is
 // offered at start, closing asks about unsaved work; export writes the
 // full-resolution result; dropped images become catalog fabrics; the snap
-// tool outlines the dress; zoom fits and goes to 100%; holding '\' and the
+// tool outlines the dress; the tools' keys and undo/redo keys work; zoom fits
+// and goes to 100%; holding '\' and the
 // split line show the original photo; a drag on a 12-megapixel photo shows previews and
 // the full result after release.
 
@@ -445,6 +446,28 @@ class StudioGuiTest : public QObject {
     QVERIFY(!fs::exists(tmp_->path() / "recovery" / "recovery-99999999.xml"));
     recovered.document().undo_stack()->setClean();
     recovered.renderer().wait_idle();
+  }
+
+  void tool_shortcuts() {
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    view()->setFocus();
+    const std::pair<Qt::Key, Tool> keys[] = {{Qt::Key_R, Tool::kRegion},
+                                             {Qt::Key_M, Tool::kMesh},
+                                             {Qt::Key_G, Tool::kSnap},
+                                             {Qt::Key_H, Tool::kPan},
+                                             {Qt::Key_V, Tool::kSelect}};
+    for (const auto& [key, tool] : keys) {
+      QTest::keyClick(view(), key);
+      QCOMPARE(view()->tool(), tool);
+    }
+    // Undo and redo by their standard keys.
+    draw_region();
+    view()->set_tool(Tool::kSelect);
+    QTest::keyClick(view(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(doc().doc().regions.size(), 0u);
+    QTest::keyClick(view(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(doc().doc().regions.size(), 1u);
   }
 
   void zoom_fit_and_actual_size() {
