@@ -5,10 +5,10 @@
 // the same document; autosave writes the recovery file, a crash's file is
 // offered at start, closing asks about unsaved work; export writes the
 // full-resolution result; dropped images become catalog fabrics; the snap
-// tool outlines the dress; the tools' keys and undo/redo keys work; zoom fits
-// and goes to 100%; holding '\' and the
-// split line show the original photo; a drag on a 12-megapixel photo shows previews and
-// the full result after release.
+// tool outlines the dress; the tools' keys and undo/redo keys work; zoom
+// fits and goes to 100%; holding '\' and the split line show the original
+// photo; a drag on a 12-megapixel photo shows previews and the full result
+// after release.
 
 #include <filesystem>
 #include <fstream>
