@@ -43,7 +43,7 @@ struct DrapeJob {
   Integrator integrator = Integrator::kXpbd;
   bool no_octree = false;
   DrapeStage stop_after = DrapeStage::kDraped;
-  std::string glb = "drape.glb", obj, renders, report;  ///< empty: not written
+  std::string glb = "drape.glb", obj, renders, fit_map, report;  ///< empty: not written
   int render_size = 1024;
   bool quiet = false;
 };

@@ -1,6 +1,6 @@
 // `toile demo`: the main jobs on built-in defaults. Draws the sample photo
 // and maps each procedural fabric onto its dress; then drapes the built-in
-// dress on the built-in avatar (glTF, renders, report). Everything goes to
+// dress on the built-in avatar (glTF, renders, fit map, report). Everything goes to
 // one folder.
 
 #include <chrono>
@@ -48,6 +48,7 @@ int run_demo(const std::string& out_dir) {
   DrapeJob drape;
   drape.glb = (dir / "drape.glb").string();
   drape.renders = (dir / "drape").string();
+  drape.fit_map = (dir / "drape-fit").string();
   drape.report = (dir / "drape-report.json").string();
   return run_drape(drape);
 }

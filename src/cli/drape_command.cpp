@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -17,6 +19,7 @@
 #include "cli/commands.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/drape/drape_output.hpp"
+#include "toile/drape/fit_map.hpp"
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
 #include "toile/image/image_io.hpp"
@@ -49,16 +52,59 @@ render::SceneMesh scene_mesh(const NamedMesh& named) {
   return out;
 }
 
-// Front, back, left, right and three-quarter views of the dressed body.
+// The fit map's full scale: the strain at which its colours saturate, the
+// 10% Provot's correction allows.
+constexpr double kFitMapScale = 0.10;
+
+// A legend along the bottom of a fit-map view: the colour ramp from
+// compression to stretch, labelled in percent.
+void draw_fit_map_legend(cv::Mat& bgr) {
+  const int w = bgr.cols, h = bgr.rows;
+  const int bar_w = w / 2, bar_h = std::max(8, h / 64);
+  const int x0 = (w - bar_w) / 2, y0 = h - 3 * bar_h;
+  for (int x = 0; x < bar_w; ++x) {
+    const double strain = kFitMapScale * (2.0 * x / (bar_w - 1) - 1.0);
+    const Eigen::Vector3f c = fit_map_colour(strain, kFitMapScale);
+    const cv::Scalar colour(render::encode_srgb8(c.z()), render::encode_srgb8(c.y()),
+                            render::encode_srgb8(c.x()));
+    cv::line(bgr, {x0 + x, y0}, {x0 + x, y0 + bar_h}, colour);
+  }
+  const double font = std::max(0.35, h / 1600.0);
+  const int thickness = std::max(1, h / 800);
+  const auto label = [&](const std::string& text, int x) {
+    int baseline = 0;
+    const cv::Size size =
+        cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, font, thickness, &baseline);
+    cv::putText(bgr, text, {x - size.width / 2, y0 - bar_h / 2}, cv::FONT_HERSHEY_SIMPLEX, font,
+                cv::Scalar(235, 235, 235), thickness, cv::LINE_AA);
+  };
+  const int percent = static_cast<int>(std::lround(100 * kFitMapScale));
+  label("-" + std::to_string(percent) + "% (compressed)", x0);
+  label("0", x0 + bar_w / 2);
+  label("+" + std::to_string(percent) + "% (stretched)", x0 + bar_w);
+}
+
+// Front, back, left, right and three-quarter views of the dressed body; as
+// a fit map, the garment coloured by its strain, with a legend.
 void write_renders(const fs::path& dir, const DrapeBody& body, const ClothModel& cloth, int size,
-                   bool quiet) {
+                   bool fit_map, bool quiet) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw OutputError("cannot create " + dir.string() + ": " + ec.message());
   const NamedMesh body_named = body_mesh(body);
-  const NamedMesh garment_named = garment_mesh(cloth);
+  std::vector<int> particle_of_vertex;
+  const NamedMesh garment_named = garment_mesh(cloth, &particle_of_vertex);
   render::Scene scene;
   scene.meshes = {scene_mesh(body_named), scene_mesh(garment_named)};
+  if (fit_map) {
+    render::SceneMesh& garment = scene.meshes[1];
+    garment.base_color = Eigen::Vector3f::Ones();
+    const std::vector<double> strain = particle_strain(cloth);
+    for (const int p : particle_of_vertex) {
+      const Eigen::Vector3f c = fit_map_colour(strain[static_cast<std::size_t>(p)], kFitMapScale);
+      garment.colors.insert(garment.colors.end(), {c.x(), c.y(), c.z()});
+    }
+  }
   Eigen::AlignedBox3d box = mesh_bounds(body_named.mesh);
   box.extend(mesh_bounds(garment_named.mesh));
   render::OffscreenRenderer renderer;
@@ -70,6 +116,7 @@ void write_renders(const fs::path& dir, const DrapeBody& body, const ClothModel&
                        const_cast<std::uint8_t*>(image.rgba.data()));
     cv::Mat bgr;
     cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+    if (fit_map) draw_fit_map_legend(bgr);
     const fs::path file = dir / (std::string(render::view_name(view)) + ".png");
     save_image(file, bgr);
     if (!quiet) std::printf("wrote %s\n", file.c_str());
@@ -171,7 +218,9 @@ int run_drape(const DrapeJob& job) {
   if (!job.glb.empty()) write_drape_glb(job.glb, body, result.cloth);
   if (!job.obj.empty()) write_drape_obj(job.obj, body, result.cloth);
   if (!job.renders.empty())
-    write_renders(job.renders, body, result.cloth, job.render_size, job.quiet);
+    write_renders(job.renders, body, result.cloth, job.render_size, false, job.quiet);
+  if (!job.fit_map.empty())
+    write_renders(job.fit_map, body, result.cloth, job.render_size, true, job.quiet);
   if (!job.report.empty()) {
     nlohmann::json j = drape_report_json(report);
     j["garment"] = garment.name;
@@ -260,6 +309,8 @@ Runner add_drape_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--obj", job->obj, "OBJ of the dressed body (objects body and garment)");
   cmd->add_option("--renders", job->renders, "Folder for front/back/left/right/three-quarter PNGs");
+  cmd->add_option("--fit-map", job->fit_map,
+                  "Folder for the same views with the garment coloured by strain (±10%)");
   cmd->add_option("--render-size", job->render_size, "Render width and height (px)")
       ->check(CLI::Range(16, render::max_render_size))
       ->capture_default_str();

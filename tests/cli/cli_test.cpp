@@ -214,8 +214,8 @@ TEST(Cli, DrapeWritesGltfObjRendersAndTheReport) {
   const test::TempDir dir;
   const auto d = [&](const char* name) { return (dir.path() / name).string(); };
   const Outcome r = run("drape --garment straight_skirt --grid 4 -q -o " + d("out.glb") +
-                        " --obj " + d("out.obj") + " --renders " + d("views") +
-                        " --render-size 64 --report " + d("report.json"));
+                        " --obj " + d("out.obj") + " --renders " + d("views") + " --fit-map " +
+                        d("fit") + " --render-size 64 --report " + d("report.json"));
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string glb = slurp(dir.path() / "out.glb");
   ASSERT_GT(glb.size(), 20u);
@@ -229,6 +229,13 @@ TEST(Cli, DrapeWritesGltfObjRendersAndTheReport) {
     const cv::Mat image = load_image(dir.path() / "views" / (std::string(view) + ".png"));
     EXPECT_EQ(image.cols, 64);
     EXPECT_EQ(image.rows, 64);
+    // The fit map: the same view with the legend's ramp along the bottom,
+    // blue (compressed) at its left end and red (stretched) at its right.
+    const cv::Mat fit = load_image(dir.path() / "fit" / (std::string(view) + ".png"));
+    ASSERT_EQ(fit.size(), image.size());
+    const cv::Vec3b blue = fit.at<cv::Vec3b>(44, 17), red = fit.at<cv::Vec3b>(44, 46);
+    EXPECT_GT(blue[0], blue[2] + 60) << view;  // BGR
+    EXPECT_GT(red[2], red[0] + 60) << view;
   }
   const auto report = nlohmann::json::parse(slurp(dir.path() / "report.json"));
   for (const char* key :

@@ -310,6 +310,48 @@ TEST_F(Render, TextureMapsByUv) {
   EXPECT_GT(right.g, 3 * right.r);
 }
 
+// Vertex colours multiply the base colour: a quad red on the left, green
+// on the right (a fit map colours a garment this way).
+TEST_F(Render, VertexColoursMultiplyTheBaseColour) {
+  Scene scene;
+  scene.meshes.push_back(quad(0.5, 0.0, false));
+  scene.meshes[0].base_color = Eigen::Vector3f(1, 1, 1);
+  scene.meshes[0].uvs.clear();
+  scene.meshes[0].colors = {0.9f,  0.02f, 0.02f, 0.02f, 0.9f,  0.02f,
+                            0.02f, 0.9f,  0.02f, 0.9f,  0.02f, 0.02f};
+  const RenderImage image = render(scene, looking_down_minus_z(3.0), 96, 96);
+  // 25 px from the centre of a quad ±30 px wide: 92% of the side's colour,
+  // compared in linear light (red 0.83 against green 0.09 at the left).
+  const Rgb left = pixel(image, 48 - 25, 48);
+  const Rgb right = pixel(image, 48 + 25, 48);
+  EXPECT_GT(decode_srgb(left.r), 5 * decode_srgb(left.g));
+  EXPECT_GT(decode_srgb(right.g), 5 * decode_srgb(right.r));
+  scene.meshes[0].colors.pop_back();
+  EXPECT_THROW(validate_scene(scene), InputError);
+}
+
+// Moving a mesh's vertices draws it where they went, as re-uploading the
+// moved scene does, bit for bit; a wrong count is refused.
+TEST_F(Render, UpdatedVerticesDrawLikeANewScene) {
+  Scene scene;
+  scene.meshes.push_back(quad(0.3, 0.0, false));
+  const Camera camera = looking_down_minus_z(3.0);
+  renderer_->set_scene(scene);
+  Scene moved = scene;
+  for (std::size_t i = 0; i < moved.meshes[0].positions.size(); i += 3) {
+    moved.meshes[0].positions[i] += 0.4f;
+  }
+  renderer_->update_vertices(0, moved.meshes[0].positions, moved.meshes[0].normals);
+  const RenderImage updated = renderer_->render(camera, 96, 96);
+  EXPECT_EQ(updated.rgba, render(moved, camera, 96, 96).rgba);
+  EXPECT_NE(updated.rgba, render(scene, camera, 96, 96).rgba);
+  std::vector<float> short_positions = moved.meshes[0].positions;
+  short_positions.resize(6);
+  EXPECT_THROW(renderer_->update_vertices(0, short_positions, moved.meshes[0].normals), InputError);
+  EXPECT_THROW(renderer_->update_vertices(1, moved.meshes[0].positions, moved.meshes[0].normals),
+               InputError);
+}
+
 TEST_F(Render, SameSceneTwiceGivesIdenticalPixels) {
   Scene scene;
   scene.meshes.push_back(torus(0.6, 0.25, 64, 32));

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "toile/drape/fit_map.hpp"
 #include "toile/error.hpp"
 #include "toile/sim/garment_cloth.hpp"
 
@@ -61,11 +62,7 @@ void add_constraint_points(ClothModel& model, const Garment& garment, const Drap
 void measure_strain(const ClothModel& cloth, DrapeReport& report) {
   std::vector<double> strains;
   for (const Spring& s : cloth.springs) {
-    if (s.kind != SpringKind::kStructural) continue;
-    const double length = (cloth.positions[static_cast<std::size_t>(s.b)] -
-                           cloth.positions[static_cast<std::size_t>(s.a)])
-                              .norm();
-    strains.push_back(std::abs(length - s.rest_length) / s.rest_length);
+    if (s.kind == SpringKind::kStructural) strains.push_back(std::abs(spring_strain(cloth, s)));
   }
   if (strains.empty()) return;
   report.strain_max = *std::max_element(strains.begin(), strains.end());

@@ -20,7 +20,8 @@ NamedMesh in_file_axes(NamedMesh mesh, const Eigen::Matrix3d& to_file_axes) {
 
 }  // namespace
 
-NamedMesh garment_mesh(const ClothModel& cloth) {
+NamedMesh garment_mesh(const ClothModel& cloth, std::vector<int>* particle_of_vertex) {
+  if (particle_of_vertex) particle_of_vertex->clear();
   TriangleMesh welded;
   welded.positions = cloth.positions;
   for (const Triangle& t : cloth.triangles) welded.triangles.push_back(t.v);
@@ -44,6 +45,7 @@ NamedMesh garment_mesh(const ClothModel& cloth) {
         out.mesh.positions.push_back(cloth.positions[static_cast<std::size_t>(particle)]);
         out.mesh.normals.push_back(normals[static_cast<std::size_t>(particle)]);
         out.mesh.uvs.push_back(0.01 * uv);
+        if (particle_of_vertex) particle_of_vertex->push_back(particle);
       }
       corners[static_cast<std::size_t>(k)] = it->second;
     }

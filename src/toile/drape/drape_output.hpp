@@ -4,6 +4,7 @@
 // report as JSON (docs/formats/drape-report.md).
 
 #include <filesystem>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -17,8 +18,9 @@ namespace toile {
 /// The draped garment as a mesh: one vertex per particle and piece, so each
 /// piece keeps its own uv (m of fabric: the piece's point in cm / 100, v
 /// along the grain) and seams are uv seams; normals from the welded cloth,
-/// so shading runs smoothly across seams. Double-sided.
-NamedMesh garment_mesh(const ClothModel& cloth);
+/// so shading runs smoothly across seams. Double-sided. With
+/// `particle_of_vertex`, also each vertex's particle (to colour a fit map).
+NamedMesh garment_mesh(const ClothModel& cloth, std::vector<int>* particle_of_vertex = nullptr);
 
 /// The body as a mesh, with its vertex normals.
 NamedMesh body_mesh(const DrapeBody& body);

@@ -4,6 +4,7 @@ add_library(toile_drape
   drape/body.cpp
   drape/drape.cpp
   drape/drape_output.cpp
+  drape/fit_map.cpp
   drape/placement.cpp
 )
 target_include_directories(toile_drape PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -251,6 +251,12 @@ void OffscreenRenderer::set_scene(const Scene& scene) {
   renderer_->set_scene(scene);
 }
 
+void OffscreenRenderer::update_vertices(std::size_t mesh, const std::vector<float>& positions,
+                                        const std::vector<float>& normals) {
+  context_->make_current();
+  renderer_->update_vertices(mesh, positions, normals);
+}
+
 RenderImage OffscreenRenderer::render(const Camera& camera, int width, int height) {
   if (width < 1 || height < 1 || width > max_render_size || height > max_render_size) {
     throw InputError("render: image size " + std::to_string(width) + " × " +

@@ -59,6 +59,10 @@ class OffscreenRenderer {
   /// The scene every later render draws (SceneRenderer::set_scene).
   void set_scene(const Scene& scene);
 
+  /// Moves a mesh of the scene (SceneRenderer::update_vertices).
+  void update_vertices(std::size_t mesh, const std::vector<float>& positions,
+                       const std::vector<float>& normals);
+
   /// The scene from `camera`, `width` × `height` px (each 1..max_render_size).
   /// Throws InputError for another size, OutputError when GL fails.
   RenderImage render(const Camera& camera, int width, int height);

@@ -17,14 +17,17 @@ constexpr const char* vertex_shader_source = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
+layout(location = 3) in vec3 a_color;
 uniform mat4 u_view_projection;
 out vec3 v_position;
 out vec3 v_normal;
 out vec2 v_uv;
+out vec3 v_color;
 void main() {
   v_position = a_position;
   v_normal = a_normal;
   v_uv = a_uv;
+  v_color = a_color;
   gl_Position = u_view_projection * vec4(a_position, 1.0);
 }
 )";
@@ -35,6 +38,7 @@ constexpr const char* fragment_shader_source = R"(#version 330 core
 in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
+in vec3 v_color;
 uniform vec3 u_eye;
 uniform vec3 u_base_color;
 uniform float u_shininess;
@@ -63,7 +67,7 @@ void main() {
     dim = u_back_face_dim;
   }
   vec3 v = normalize(u_eye - v_position);
-  vec3 albedo = u_base_color;
+  vec3 albedo = u_base_color * v_color;
   if (u_textured) albedo *= texture(u_texture, v_uv).rgb;
 
   // Hemisphere ambient: sky above, bounce from the floor below.
@@ -202,6 +206,13 @@ void validate_scene(const Scene& scene) {
       throw InputError(place + ": " + std::to_string(mesh.normals.size() / 3) + " normals for " +
                        std::to_string(vertices) + " vertices");
     }
+    if (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size()) {
+      throw InputError(place + ": " + std::to_string(mesh.colors.size() / 3) + " colours for " +
+                       std::to_string(vertices) + " vertices");
+    }
+    for (const float c : mesh.colors) {
+      if (!std::isfinite(c)) throw InputError(place + ": a vertex colour is not finite");
+    }
     if (!mesh.uvs.empty() && mesh.uvs.size() != 2 * vertices) {
       throw InputError(place + ": " + std::to_string(mesh.uvs.size() / 2) + " uvs for " +
                        std::to_string(vertices) + " vertices");
@@ -239,7 +250,8 @@ void validate_scene(const Scene& scene) {
 struct SceneRenderer::Gpu {
   struct Mesh {
     GLuint vertex_array = 0;
-    std::array<GLuint, 4> buffers{};  // positions, normals, uvs, indices
+    std::array<GLuint, 5> buffers{};  // positions, normals, uvs, indices, colours
+    GLsizei vertex_count = 0;
     GLuint texture = 0;
     GLsizei index_count = 0;
     Eigen::Vector3f base_color;
@@ -327,6 +339,7 @@ void SceneRenderer::set_scene(const Scene& scene) {
   for (const SceneMesh& mesh : scene.meshes) {
     Gpu::Mesh& gpu_mesh = gpu_->meshes.emplace_back();
     gpu_mesh.index_count = static_cast<GLsizei>(mesh.indices.size());
+    gpu_mesh.vertex_count = static_cast<GLsizei>(mesh.positions.size() / 3);
     gpu_mesh.base_color = mesh.base_color;
     gpu_mesh.shininess = mesh.shininess;
     gpu_mesh.specular = mesh.specular;
@@ -347,6 +360,14 @@ void SceneRenderer::set_scene(const Scene& scene) {
     } else {
       glDisableVertexAttribArray(2);
       glVertexAttrib2f(2, 0.0f, 0.0f);
+    }
+    if (!mesh.colors.empty()) {
+      upload(GL_ARRAY_BUFFER, gpu_mesh.buffers[4], mesh.colors);
+      glEnableVertexAttribArray(3);
+      glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    } else {
+      glDisableVertexAttribArray(3);
+      glVertexAttrib3f(3, 1.0f, 1.0f, 1.0f);
     }
     upload(GL_ELEMENT_ARRAY_BUFFER, gpu_mesh.buffers[3], mesh.indices);
     glBindVertexArray(0);
@@ -372,6 +393,34 @@ void SceneRenderer::set_scene(const Scene& scene) {
     }
   }
   check_gl("uploading the scene");
+}
+
+void SceneRenderer::update_vertices(std::size_t mesh, const std::vector<float>& positions,
+                                    const std::vector<float>& normals) {
+  if (mesh >= gpu_->meshes.size()) {
+    throw InputError("renderer: no mesh " + std::to_string(mesh) + " in a scene of " +
+                     std::to_string(gpu_->meshes.size()));
+  }
+  const Gpu::Mesh& m = gpu_->meshes[mesh];
+  const std::size_t floats = 3 * static_cast<std::size_t>(m.vertex_count);
+  if (positions.size() != floats || normals.size() != floats) {
+    throw InputError("renderer: mesh " + std::to_string(mesh) + " has " +
+                     std::to_string(m.vertex_count) + " vertices, not " +
+                     std::to_string(positions.size() / 3) + " positions and " +
+                     std::to_string(normals.size() / 3) + " normals");
+  }
+  for (const float v : positions) {
+    if (!std::isfinite(v)) throw InputError("renderer: a vertex is not finite");
+  }
+  const auto replace = [](GLuint buffer, const std::vector<float>& data) {
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(data.size() * sizeof(float)),
+                    data.data());
+  };
+  replace(m.buffers[0], positions);
+  replace(m.buffers[1], normals);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  check_gl("updating vertices");
 }
 
 void SceneRenderer::draw(const Camera& camera, int width, int height) {

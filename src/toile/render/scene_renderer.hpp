@@ -40,6 +40,8 @@ struct SceneMesh {
   std::vector<float> normals;          ///< unit normal x y z per vertex
   std::vector<std::uint32_t> indices;  ///< three per triangle, counter-clockwise seen from outside
   std::vector<float> uvs;              ///< empty, or u v per vertex (the texture repeats)
+  /// Empty, or linear RGB per vertex multiplying base_color (a fit map).
+  std::vector<float> colors;
   /// Empty, or sRGB-encoded RGBA8 multiplying base_color (alpha ignored); its
   /// row 0 lies at v = 0 (glTF's convention: flip v for OBJ's).
   RenderImage texture;
@@ -63,7 +65,8 @@ struct Scene {
 
 /// Throws InputError naming the mesh and the place unless each mesh has
 /// positions (a multiple of 3, finite), one normal per vertex, indices in
-/// range in threes, uvs empty or one pair per vertex, and a texture that is
+/// range in threes, uvs empty or one pair per vertex, colours empty or one
+/// finite RGB per vertex, and a texture that is
 /// either empty or width · height · 4 bytes with uvs to map it.
 void validate_scene(const Scene& scene);
 
@@ -86,6 +89,14 @@ class SceneRenderer {
   /// Uploads the scene's meshes and textures, replacing the previous scene.
   /// Validates it first (validate_scene).
   void set_scene(const Scene& scene);
+
+  /// Replaces the positions and normals of mesh `mesh` of the scene (same
+  /// vertex count; topology, uvs and colours kept), as a simulation moves a
+  /// garment between frames without uploading the scene again. Throws
+  /// InputError for another mesh or vertex count or a non-finite vertex,
+  /// OutputError when GL fails.
+  void update_vertices(std::size_t mesh, const std::vector<float>& positions,
+                       const std::vector<float>& normals);
 
   /// Clears the bound framebuffer's (0, 0, width, height) viewport to the
   /// background and draws the scene from `camera` into it, with depth test.
