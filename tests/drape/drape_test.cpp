@@ -188,6 +188,37 @@ TEST(Drape, StraightSkirtSewsAndRestsOnTheAvatar) {
 // A body file in centimetres with z up: simulated y up in metres, written
 // back in the file's own axes (metres), and every output vertex of the body
 // is an input vertex scaled to metres.
+// A live view gets the cloth after every step (the pieces while sewing,
+// the merged cloth while settling), and Stop ends the run at once.
+TEST(Drape, ShowsTheClothAsItGoesAndStopsWhenAsked) {
+  const Garment skirt = make_sample_garment("straight_skirt", body_measurements(avatar()));
+  DrapeSettings settings;
+  settings.grid_cm = 4.0;
+  int calls = 0, settling_calls = 0;
+  std::size_t sewing_particles = 0, settling_particles = 0;
+  settings.on_progress = [&](const DrapeProgress& p) {
+    ++calls;
+    ASSERT_NE(p.positions, nullptr);
+    ASSERT_NE(p.triangles, nullptr);
+    for (const Triangle& t : *p.triangles)
+      for (const int v : t.v) ASSERT_LT(static_cast<std::size_t>(v), p.positions->size());
+    if (p.phase == "settling") {
+      ++settling_calls;
+      settling_particles = p.positions->size();
+    } else {
+      sewing_particles = p.positions->size();
+    }
+  };
+  settings.cancelled = [&] { return settling_calls >= 3; };
+  const DrapeResult r = drape(skirt, avatar(), settings);
+  EXPECT_TRUE(r.report.cancelled);
+  EXPECT_FALSE(r.report.at_rest);
+  EXPECT_EQ(r.report.settle_steps, 3);
+  EXPECT_EQ(calls, r.report.sewing_steps + 3);
+  EXPECT_LT(settling_particles, sewing_particles);  // merged: seam pairs welded
+  EXPECT_EQ(static_cast<std::size_t>(r.cloth.particle_count()), settling_particles);
+}
+
 TEST(DrapeOutput, ObjIsInTheBodyFilesOwnAxes) {
   const test::TempDir dir;
   NamedMesh z_up{"body", avatar().mesh, {0.5, 0.5, 0.5, 1.0}, false};

@@ -168,13 +168,16 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   }
 
   // Sewing, against the body.
-  const auto progress = [&](std::string_view phase, int step, double gap, const ClothState& s) {
-    if (settings.on_progress) settings.on_progress({phase, step, gap, max_speed(s)});
+  const auto progress = [&](std::string_view phase, int step, double gap, const ClothState& s,
+                            const std::vector<Triangle>& triangles) {
+    if (settings.on_progress)
+      settings.on_progress({phase, step, gap, max_speed(s), &s.positions, &triangles});
   };
   SewingSettings sewing = settings.sewing;
   sewing.on_step = [&](int step, double gap, const ClothState& state) {
-    progress("sewing", step, gap, state);
+    progress("sewing", step, gap, state, model.triangles);
   };
+  sewing.cancelled = settings.cancelled;
   // Sewn frictionless, as commercial tools sew: the seams draw their pieces
   // across the body (over a shoulder, under an arm), where friction would
   // only slow them.
@@ -196,11 +199,12 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   const SewingReport sewn = sew(model, sewing_fabric, sewing_solver, sewing, colliders);
   throw_if_unstable(sewn.stop, "sewing");
   report.sewn = sewn.sewn;
+  report.cancelled = sewn.cancelled;
   report.sewing_steps = sewn.steps;
   report.seam_gap_max_mm = 1e3 * sewn.max_gap.back();
   if (!report.sewn) note_open_seams(model, garment, settings.sewing.gap_tolerance, report);
   report.seconds_sewing = seconds_since(start);
-  if (settings.stop_after == DrapeStage::kSewn) return finish(std::move(model));
+  if (settings.stop_after == DrapeStage::kSewn || report.cancelled) return finish(std::move(model));
 
   // Merging, then draping until at rest.
   const Clock::time_point settle_start = Clock::now();
@@ -214,9 +218,13 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
     throw_if_unstable(solver.step(kLoadPhase), "settling");
     report.settle_steps = step;
     report.max_speed = max_speed(solver.state());
-    progress("settling", step, 0.0, solver.state());
+    progress("settling", step, 0.0, solver.state(), merged.model.triangles);
     if (step >= settings.min_settle_steps && report.max_speed < settings.rest_speed) {
       report.at_rest = true;
+      break;
+    }
+    if (settings.cancelled && settings.cancelled()) {
+      report.cancelled = true;
       break;
     }
   }

@@ -29,6 +29,10 @@ struct DrapeProgress {
   int step = 0;            ///< steps so far in this phase
   double seam_gap = 0.0;   ///< m, largest seam gap (0 once merged)
   double max_speed = 0.0;  ///< m/s, fastest particle
+  /// The cloth now, valid during the callback only: for a live view. The
+  /// pieces while sewing, the merged cloth (fewer particles) while settling.
+  const std::vector<Eigen::Vector3d>* positions = nullptr;
+  const std::vector<Triangle>* triangles = nullptr;
 };
 
 /// How far drape() goes: a designer checks the arrangement or the sewing
@@ -72,6 +76,9 @@ struct DrapeSettings {
   int max_settle_steps = 600;
   DrapeStage stop_after = DrapeStage::kDraped;
   std::function<void(const DrapeProgress&)> on_progress;  ///< called after every step
+  /// Asked after every step; true stops the run there with the cloth as it
+  /// is (DrapeReport::cancelled), for an interactive Stop.
+  std::function<bool()> cancelled;
 };
 
 struct DrapeReport {
@@ -82,6 +89,7 @@ struct DrapeReport {
   int sewing_steps = 0, settle_steps = 0;
   bool sewn = false;              ///< every seam closed below the sewing tolerance
   bool at_rest = false;           ///< the cloth came to rest before the cap
+  bool cancelled = false;         ///< DrapeSettings::cancelled stopped the run
   double seam_gap_max_mm = 0.0;   ///< largest seam gap when sewing stopped
   int penetrating_particles = 0;  ///< inside the body after the run
   double penetration_max_mm = 0.0;

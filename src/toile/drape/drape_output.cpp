@@ -89,6 +89,7 @@ nlohmann::json drape_report_json(const DrapeReport& r) {
           {"settle_steps", r.settle_steps},
           {"sewn", r.sewn},
           {"at_rest", r.at_rest},
+          {"cancelled", r.cancelled},
           {"seam_gap_max_mm", r.seam_gap_max_mm},
           {"penetrating_particles", r.penetrating_particles},
           {"penetration_max_mm", r.penetration_max_mm},

@@ -63,8 +63,8 @@ SewingReport sew(ClothModel& model, const FabricProperties& fabric, const Solver
   const auto gap = [&] { return max_seam_gap(solver.state().positions, model.seams); };
   report.max_gap.push_back(gap());
   report.sewn = report.max_gap.back() < sewing.gap_tolerance;
-  for (bool unload = true; !report.sewn && report.stop.ok() && report.phases < sewing.max_phases &&
-                           report.steps < sewing.max_steps;
+  for (bool unload = true; !report.sewn && !report.cancelled && report.stop.ok() &&
+                           report.phases < sewing.max_phases && report.steps < sewing.max_steps;
        unload = !unload) {
     ++report.phases;
     const int phase_steps = unload ? sewing.unload_steps : sewing.load_steps;
@@ -76,6 +76,10 @@ SewingReport sew(ClothModel& model, const FabricProperties& fabric, const Solver
       report.sewn = report.max_gap.back() < sewing.gap_tolerance;
       if (sewing.on_step) sewing.on_step(report.steps, report.max_gap.back(), solver.state());
       if (report.sewn) break;
+      if (sewing.cancelled && sewing.cancelled()) {
+        report.cancelled = true;
+        break;
+      }
     }
   }
   model.positions = solver.state().positions;

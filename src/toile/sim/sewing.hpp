@@ -31,10 +31,14 @@ struct SewingSettings {
   /// Called after every step with the steps so far, the largest seam gap
   /// (m) and the solver's state, for progress lines.
   std::function<void(int step, double gap, const ClothState& state)> on_step;
+  /// Asked after every step; true stops the sewing there (an interactive
+  /// user pressed Stop), with SewingReport::cancelled set.
+  std::function<bool()> cancelled;
 };
 
 struct SewingReport {
   bool sewn = false;            ///< every seam gap fell below the tolerance
+  bool cancelled = false;       ///< SewingSettings::cancelled stopped it
   int steps = 0;                ///< steps run
   int phases = 0;               ///< phases begun
   std::vector<double> max_gap;  ///< largest seam gap (m) before the first step and after each step
