@@ -1,5 +1,5 @@
 # The README's two commands: `make demo` and `make test`.
-.PHONY: demo test studio setup build release asan bench format clean
+.PHONY: demo test studio setup build release asan fuzz bench format clean
 
 setup:
 	@bash scripts/setup-debian
@@ -32,6 +32,13 @@ studio: setup
 test: build asan
 	@ctest --preset dev -j2
 	@ctest --preset asan -j2 -LE slow
+
+# Every reader's libFuzzer target for FUZZ_SECONDS each (default 60):
+# build/fuzz, clang with ASan + UBSan (tests/fuzz, scripts/fuzz).
+fuzz: setup
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz
+	@bash scripts/fuzz
 
 bench: release
 	@bash scripts/run-benchmarks

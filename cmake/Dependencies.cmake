@@ -30,4 +30,6 @@ find_package(assimp CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 # The desktop app (src/studio) and its QTest tests; Debian's qt6-base-dev.
-find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Concurrent Test)
+if(TOILE_BUILD_STUDIO)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Concurrent OpenGLWidgets Test)
+endif()

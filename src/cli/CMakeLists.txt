@@ -1,4 +1,10 @@
-add_executable(toile main.cpp map_command.cpp demo_command.cpp pattern_command.cpp drape_command.cpp
-               catalog_command.cpp catalog_refs.cpp)
-target_link_libraries(toile PRIVATE toile::core toile_drape toile_render toile_catalog toile_warnings
-                      CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The `toile` command: its subcommands as a library (the fuzz targets parse
+# their options too, tests/fuzz), and main().
+add_library(toile_cli STATIC map_command.cpp demo_command.cpp pattern_command.cpp drape_command.cpp
+            catalog_command.cpp catalog_refs.cpp)
+target_include_directories(toile_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(toile_cli
+  PUBLIC toile::core toile_drape toile_render toile_catalog CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE toile_warnings)
+add_executable(toile main.cpp)
+target_link_libraries(toile PRIVATE toile_cli toile_warnings)

@@ -13,6 +13,7 @@
 
 #include "cli/catalog_refs.hpp"
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 #include "toile/catalog/catalog_json.hpp"
 #include "toile/catalog/transfer.hpp"
 #include "toile/error.hpp"
@@ -359,7 +360,7 @@ Runner add_catalog_command(CLI::App& app) {
   add_item_options(fabric, *o);
   auto* repeat = fabric->add_option("--repeat-cm", o->repeat_cm, "The image's size in cm: W,H");
   fabric->add_option("--ppcm", o->ppcm, "The image's pixels per cm")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositiveFinite)
       ->excludes(repeat);
   fabric->add_option("--preset", o->preset,
                      "Physical properties of this fabric (cotton_shirting by default; any "

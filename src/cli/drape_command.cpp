@@ -17,6 +17,7 @@
 
 #include "cli/catalog_refs.hpp"
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/drape/drape_output.hpp"
 #include "toile/drape/fit_map.hpp"
@@ -282,7 +283,7 @@ Runner add_drape_command(CLI::App& app) {
                   "cotton_shirting)");
   add_catalog_option(*cmd, job->catalog);
   cmd->add_option("--grid", job->grid_cm, "Particle spacing (cm)")
-      ->check(CLI::Range(0.25, 10.0))
+      ->check(kFinite & CLI::Range(0.25, 10.0))
       ->capture_default_str();
   const std::map<std::string, PlacementMode> placements{{"pattern", PlacementMode::kPattern},
                                                         {"auto", PlacementMode::kAuto}};

@@ -14,6 +14,7 @@
 
 #include "cli/catalog_refs.hpp"
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
 #include "toile/image/image_io.hpp"
@@ -219,14 +220,6 @@ int run_map(const MapOptions& o) {
 
 }  // namespace
 
-// CLI11's ranges let NaN through (every comparison with it is false).
-const CLI::Validator kFinite(
-    [](std::string& text) {
-      const double v = std::strtod(text.c_str(), nullptr);
-      return std::isfinite(v) ? std::string() : "must be a finite number, got " + text;
-    },
-    "FINITE");
-
 Runner add_map_command(CLI::App& app) {
   auto o = std::make_shared<MapOptions>();
   CLI::App* cmd = app.add_subcommand(
@@ -257,13 +250,13 @@ Runner add_map_command(CLI::App& app) {
       ->capture_default_str();
   auto* per_cm = grp->add_option("--px-per-cm", o->px_per_cm,
                                  "Photo pixels per cm of fabric (default: photo height / 200)")
-                     ->check(kFinite & CLI::PositiveNumber);
+                     ->check(kPositiveFinite);
   grp->add_option("--px-per-repeat", o->px_per_repeat,
                   "Photo pixels across one repeat of the fabric (instead of --px-per-cm)")
-      ->check(kFinite & CLI::PositiveNumber)
+      ->check(kPositiveFinite)
       ->excludes(per_cm);
   grp->add_option("--fabric-ppcm", o->fabric_ppcm, "Fabric image texels per cm (default 40)")
-      ->check(kFinite & CLI::PositiveNumber);
+      ->check(kPositiveFinite);
   grp->add_option("--rotation", o->rotation, "Grain direction, degrees counter-clockwise")
       ->check(kFinite & CLI::Range(-3600.0, 3600.0))
       ->capture_default_str();

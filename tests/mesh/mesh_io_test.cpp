@@ -342,6 +342,20 @@ TEST(ImportMesh, GarbageIsRefused) {
   expect_input_error(dir.path(), "not a regular file");
 }
 
+// A glTF binary whose header claims more than the file holds is refused
+// before Assimp reserves what it claims (a 2 GB chunk in 40 bytes took it
+// 10 s; found by fuzzing, tests/fuzz/regressions/mesh/huge-chunk.glb).
+TEST(ImportMesh, GlbLongerThanItsFileIsRefused) {
+  TempDir dir;
+  std::string bytes = "glTF";
+  for (const std::uint32_t v : {2u, 0x7fffffffu, 0x7ffffff0u}) {
+    for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<char>((v >> (8 * k)) & 0xFF));
+  }
+  bytes += "JSON{\"asset\":{\"version\":\"2.0\"}}";
+  write_text(dir / "huge.glb", bytes);
+  expect_input_error(dir / "huge.glb", "header claims 2147483647 bytes");
+}
+
 // Assimp's PLY reader passes face indices through unchecked.
 TEST(ImportMesh, FaceIndexOutOfRangeIsRefused) {
   TempDir dir;

@@ -8,7 +8,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <string>
+#include <string_view>
 
 #include <Eigen/Geometry>
 
@@ -79,12 +84,36 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& pa
   }
 }
 
+// A glTF binary's header and chunk lengths, checked against the file's
+// size before Assimp sees it: Assimp reserves what a header claims, so a
+// 40-byte file claiming a 2 GB chunk took seconds and gigabytes.
+void check_glb_lengths(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::array<char, 20> head{};
+  if (!in.read(head.data(), head.size()) || std::string_view(head.data(), 4) != "glTF") return;
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k) {
+      v = (v << 8) | static_cast<unsigned char>(head[at + static_cast<std::size_t>(k)]);
+    }
+    return v;
+  };
+  const std::uintmax_t size = std::filesystem::file_size(file);
+  const std::uint32_t total = u32(8), chunk = u32(12);
+  if (total > size || chunk > size - 20) {
+    throw InputError(file.string() + ": a truncated or corrupt glTF binary: its header claims " +
+                     std::to_string(total) + " bytes (first chunk " + std::to_string(chunk) +
+                     "), the file has " + std::to_string(size));
+  }
+}
+
 Soup read_soup(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw InputError(file.string() + (std::filesystem::exists(file, ec) ? ": not a regular file"
                                                                         : ": no such file"));
   }
+  check_glb_lengths(file);
   Assimp::Importer importer;
   // Only triangulation: welding, normals and merging are Toile's, so that
   // every format gives the same topology.

@@ -54,6 +54,11 @@ std::vector<double> vertex_params(const Piece& piece) {
 }  // namespace
 
 GridNodes discretize_nodes(const Piece& piece, double h) {
+  if (!(std::isfinite(h) && h > 0)) {
+    throw InputError("piece '" + piece.name +
+                     "': the grid spacing must be a positive number of cm, got " +
+                     std::to_string(h));
+  }
   const std::vector<Vec2>& poly = piece.outline;
   const std::size_t n = poly.size();
   double x0 = poly[0].x(), x1 = x0, y0 = poly[0].y(), y1 = y0;

@@ -1,0 +1,1 @@
+<toile-mapping version="1"><photo href="p.png"/><fabric id="f" procedural="plaid"/><region name="r" fabric="f"><outline points="0,0 10,0 10,10"/><mesh rows="1000000000" cols="1000000000"><source points=""/><destination points=""/></mesh></region></toile-mapping>

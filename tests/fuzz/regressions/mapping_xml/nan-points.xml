@@ -1,0 +1,1 @@
+<toile-mapping version="1"><photo href="p.png"/><region name="r" color="#ff0000"><outline points="nan,0 1e999,0 0,inf"/></region></toile-mapping>

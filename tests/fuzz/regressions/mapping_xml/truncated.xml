@@ -1,0 +1,1 @@
+<toile-mapping version="1"><photo href="p.png"/><region name="r" fabric="f"><outline points="0,0 10,0
