@@ -1,0 +1,1 @@
+toile_module_test(fault_tests LIBRARIES toile_drape SOURCES faults/save_faults_test.cpp)
