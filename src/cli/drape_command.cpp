@@ -283,7 +283,7 @@ Runner add_drape_command(CLI::App& app) {
                   "cotton_shirting)");
   add_catalog_option(*cmd, job->catalog);
   cmd->add_option("--grid", job->grid_cm, "Particle spacing (cm)")
-      ->check(kFinite & CLI::Range(0.25, 10.0))
+      ->check(finite_range(0.25, 10.0))
       ->capture_default_str();
   const std::map<std::string, PlacementMode> placements{{"pattern", PlacementMode::kPattern},
                                                         {"auto", PlacementMode::kAuto}};

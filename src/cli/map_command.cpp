@@ -240,13 +240,13 @@ Runner add_map_command(CLI::App& app) {
   grp->add_option("--shading", o->shading, "Shading mode: replace, ratio or luminosity")
       ->capture_default_str();
   grp->add_option("--strength", o->strength, "Shading strength 0–1")
-      ->check(kFinite & CLI::Range(0.0f, 1.0f))
+      ->check(finite_range(0.0f, 1.0f))
       ->capture_default_str();
   grp->add_option("--gloss", o->gloss, "Highlight weight 0–1")
-      ->check(kFinite & CLI::Range(0.0f, 1.0f))
+      ->check(finite_range(0.0f, 1.0f))
       ->capture_default_str();
   grp->add_option("--feather", o->feather, "Edge feather (pixels)")
-      ->check(kFinite & CLI::Range(0.0f, 500.0f))
+      ->check(finite_range(0.0f, 500.0f))
       ->capture_default_str();
   auto* per_cm = grp->add_option("--px-per-cm", o->px_per_cm,
                                  "Photo pixels per cm of fabric (default: photo height / 200)")
@@ -258,7 +258,7 @@ Runner add_map_command(CLI::App& app) {
   grp->add_option("--fabric-ppcm", o->fabric_ppcm, "Fabric image texels per cm (default 40)")
       ->check(kPositiveFinite);
   grp->add_option("--rotation", o->rotation, "Grain direction, degrees counter-clockwise")
-      ->check(kFinite & CLI::Range(-3600.0, 3600.0))
+      ->check(finite_range(-3600.0, 3600.0))
       ->capture_default_str();
   grp->add_option("--method", o->method, "Warp: two-pass or inverse-bilinear")
       ->check(CLI::IsMember({"two-pass", "inverse-bilinear"}))

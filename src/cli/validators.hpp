@@ -4,6 +4,7 @@
 // PositiveNumber names DBL_MAX in full when it refuses infinity.
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -11,18 +12,33 @@
 
 namespace toile::cli {
 
-inline const CLI::Validator kFinite(
-    [](std::string& text) {
-      const double v = std::strtod(text.c_str(), nullptr);
-      return std::isfinite(v) ? std::string() : "must be a finite number, got " + text;
-    },
-    "FINITE");
+/// A number from `low` to `high`: one message for NaN, infinity and out of
+/// range alike.
+inline CLI::Validator finite_range(double low, double high) {
+  const auto number = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return std::string(text);
+  };
+  const std::string range = number(low) + " to " + number(high);
+  return CLI::Validator(
+      [low, high, range](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return std::isfinite(v) && v >= low && v <= high && end != text.c_str()
+                   ? std::string()
+                   : "must be a number from " + range + ", got " + text;
+      },
+      "NUMBER in [" + range + "]");
+}
 
 inline const CLI::Validator kPositiveFinite(
     [](std::string& text) {
-      const double v = std::strtod(text.c_str(), nullptr);
-      return std::isfinite(v) && v > 0 ? std::string()
-                                       : "must be a positive finite number, got " + text;
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      return std::isfinite(v) && v > 0 && end != text.c_str()
+                 ? std::string()
+                 : "must be a positive finite number, got " + text;
     },
     "POSITIVE");
 
