@@ -2,15 +2,25 @@
 # logic (document edits, mesh drags, preview rendering, snapping) and the
 # widgets live in toile_studio_lib so that the QTest tests link them; the
 # executable is main.cpp alone (Qt 6 is found in cmake/Dependencies.cmake).
+# The 3D fitting workspace draws with the core's renderer (toile_render) in
+# a QOpenGLWidget and drapes with toile_drape.
 add_library(toile_studio_lib STATIC
   asset_library.cpp
   bars.cpp
   control_box.cpp
   document_edits.cpp
+  drape_runner.cpp
   fabric_window.cpp
+  fitting_view.cpp
+  fitting_workspace.cpp
   image_convert.cpp
+  low_priority.cpp
   main_window.cpp
   mesh_edit.cpp
+  pattern_canvas.cpp
+  pattern_edits.cpp
+  pattern_workspace.cpp
+  photo_piece.cpp
   preview.cpp
   recovery.cpp
   render_service.cpp
@@ -22,8 +32,9 @@ add_library(toile_studio_lib STATIC
 set_target_properties(toile_studio_lib PROPERTIES AUTOMOC ON)
 target_include_directories(toile_studio_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(toile_studio_lib
-  PUBLIC toile::core toile_catalog Qt6::Widgets Qt6::Concurrent
-  PRIVATE toile_warnings)
+  PUBLIC toile::core toile_catalog toile_drape toile_render Qt6::Widgets Qt6::Concurrent
+         Qt6::OpenGLWidgets
+  PRIVATE TBB::tbb toile_warnings)
 
 add_executable(toile-studio main.cpp)
 target_link_libraries(toile-studio PRIVATE toile_studio_lib toile_warnings)

@@ -1,6 +1,11 @@
 // toile-studio [DOC.xml] [--screenshot OUT.png] [--size WxH] [--tool T]: the desktop app. Without a
 // document it opens the library's sample; with --screenshot it writes a PNG
 // of the whole window once the mapping is shown, then exits.
+// toile-studio --drape PATTERN|SAMPLE [--body FILE] [--simulate] [--screenshot OUT.png]: the 3D
+// fitting workspace with that garment (a pattern file or a built-in sample) on the avatar or
+// the body file; --simulate drapes it; --screenshot writes the window once the garment is
+// shown (draped, with --simulate) and exits.
+// toile-studio --pattern PATTERN|SAMPLE [--screenshot OUT.png]: the pattern workspace on it.
 
 #include <cstdio>
 #include <cstring>
@@ -12,8 +17,11 @@
 #include <QApplication>
 
 #include "studio/bars.hpp"
+#include "studio/fitting_workspace.hpp"
 #include "studio/main_window.hpp"
+#include "studio/pattern_workspace.hpp"
 #include "studio/theme.hpp"
+#include "toile/avatar/avatar.hpp"
 
 namespace {
 
@@ -26,7 +34,11 @@ const std::map<std::string, toile::studio::Tool> kTools{{"select", toile::studio
 int usage(const char* message) {
   std::fprintf(stderr,
                "toile-studio: %s\nusage: toile-studio [DOC.xml] [--screenshot OUT.png] "
-               "[--size WIDTHxHEIGHT] [--tool select|region|mesh|snap|pan]\n",
+               "[--size WIDTHxHEIGHT] [--tool select|region|mesh|snap|pan]\n"
+               "       toile-studio --drape PATTERN|SAMPLE [--body FILE] [--simulate] "
+               "[--screenshot OUT.png] [--size WIDTHxHEIGHT]\n"
+               "       toile-studio --pattern PATTERN|SAMPLE [--screenshot OUT.png] "
+               "[--size WIDTHxHEIGHT]\n",
                message);
   return 2;
 }
@@ -39,16 +51,24 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("toile");
   toile::studio::theme::apply(app);
 
-  std::string document, screenshot;
+  std::string document, screenshot, drape, body, pattern;
+  bool simulate = false;
   std::optional<toile::studio::Tool> tool;
   int width = 1600, height = 1000;
   const QStringList args = QApplication::arguments();
   for (int i = 1; i < args.size(); ++i) {
     const QString a = args[i];
-    if (a == "--screenshot" || a == "--size" || a == "--tool") {
+    if (a == "--screenshot" || a == "--size" || a == "--tool" || a == "--drape" || a == "--body" ||
+        a == "--pattern") {
       if (i + 1 >= args.size()) return usage("missing value after an option");
       const QString v = args[++i];
-      if (a == "--screenshot") {
+      if (a == "--drape") {
+        drape = v.toStdString();
+      } else if (a == "--pattern") {
+        pattern = v.toStdString();
+      } else if (a == "--body") {
+        body = v.toStdString();
+      } else if (a == "--screenshot") {
         screenshot = v.toStdString();
       } else if (a == "--tool") {
         const auto t = kTools.find(v.toStdString());
@@ -58,6 +78,8 @@ int main(int argc, char** argv) {
                  width < 640 || height < 480 || width > 8000 || height > 8000) {
         return usage("--size: expected WIDTHxHEIGHT, at least 640x480");
       }
+    } else if (a == "--simulate") {
+      simulate = true;
     } else if (a == "--help" || a == "-h") {
       usage("the 2.5D mapping studio");
       return 0;
@@ -74,8 +96,33 @@ int main(int argc, char** argv) {
   // A screenshot run is not a session the user recovers into.
   options.offer_recovery = screenshot.empty();
   options.modal_errors = screenshot.empty();
+  if (drape.empty() && (simulate || !body.empty()))
+    return usage("--body and --simulate go with --drape");
+  if (int(!drape.empty()) + int(!document.empty()) + int(!pattern.empty()) > 1)
+    return usage("give one of a document, --drape and --pattern");
   toile::studio::MainWindow window(options);
   window.resize(width, height);
+  if (!drape.empty()) {
+    toile::studio::FittingWorkspace* fitting = window.fitting();
+    window.set_workspace(toile::studio::Workspace::kFitting);
+    fitting->open_garment(drape);
+    if (simulate) fitting->simulate();
+    if (body.empty()) {
+      fitting->set_avatar(std::string(toile::kDefaultAvatarSize));
+    } else {
+      fitting->load_body_file(body);
+    }
+    if (!screenshot.empty()) window.screenshot_fitting_when_shown(screenshot, simulate);
+    window.show();
+    return app.exec();
+  }
+  if (!pattern.empty()) {
+    window.set_workspace(toile::studio::Workspace::kPattern);
+    if (!window.pattern()->open(pattern) && !screenshot.empty()) return 1;
+    window.show();
+    if (!screenshot.empty()) window.screenshot_after_show(screenshot);
+    return app.exec();
+  }
   if (!screenshot.empty()) window.screenshot_when_ready(screenshot);
   if (!document.empty()) {
     window.open_document(document);

@@ -9,14 +9,17 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QScrollArea>
 #include <QSettings>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoView>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -24,10 +27,15 @@
 #include "studio/control_box.hpp"
 #include "studio/document_edits.hpp"
 #include "studio/fabric_window.hpp"
+#include "studio/fitting_view.hpp"
+#include "studio/fitting_workspace.hpp"
+#include "studio/pattern_workspace.hpp"
+#include "studio/photo_piece.hpp"
 #include "studio/preview.hpp"
 #include "studio/snap_region.hpp"
 #include "studio/theme.hpp"
 #include "studio/work_view.hpp"
+#include "toile/avatar/avatar.hpp"
 #include "toile/error.hpp"
 #include "toile/image/image_io.hpp"
 
@@ -89,7 +97,36 @@ MainWindow::MainWindow(const StudioOptions& options, QWidget* parent)
                                                               : options.library_dir);
   doc_.set_fabric_resolver([this](const FabricRef& f) { return library_->resolve_fabric(f); });
   view_ = new WorkView(&doc_, this);
-  setCentralWidget(view_);
+  stack_ = new QStackedWidget;
+  stack_->addWidget(view_);
+  pattern_ = new PatternWorkspace(this);
+  stack_->addWidget(pattern_);
+  connect(pattern_, &PatternWorkspace::status, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+  connect(pattern_, &PatternWorkspace::error, this, &MainWindow::show_error);
+  connect(pattern_, &PatternWorkspace::drape_requested, this,
+          [this](const Garment& g, const std::optional<GarmentTexture>& texture) {
+            fitting()->set_garment(g, QString::fromStdString(g.name), texture);
+            set_workspace(Workspace::kFitting);
+            if (!fitting_->body() && !fitting_->busy())
+              fitting_->set_avatar(std::string(kDefaultAvatarSize));
+          });
+  connect(pattern_, &PatternWorkspace::photo_piece_requested, this, [this] {
+    const RegionSpec* r = doc_.selected_region();
+    if (!r) {
+      show_error(tr("Piece from photo region"),
+                 tr("Select a region in the Mapping workspace first."));
+      return;
+    }
+    bool ok = false;
+    // The region's fabric scale is the designer's own estimate of the photo's scale.
+    const double scale = QInputDialog::getDouble(
+        this, tr("Piece from photo region"),
+        tr("Photo scale of '%1' (pixels per cm):").arg(QString::fromStdString(r->name)),
+        r->placement.px_per_cm, 0.01, 10000, 2, &ok);
+    if (ok) piece_from_selected_region(scale);
+  });
+  setCentralWidget(stack_);
   setDockOptions(AnimatedDocks | AllowNestedDocks);
 
   progress_ = new QProgressBar;
@@ -327,12 +364,93 @@ void MainWindow::build_actions() {
   top->addSeparator();
   top->addActions({fit, actual, zin, zout});
 
+  // The workspace switch, at the right end of the toolbar as in CLO3D.
+  auto* spacer = new QWidget;
+  spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  top->addWidget(spacer);
+  auto* workspaces = new QActionGroup(this);
+  const std::tuple<Workspace, QString, QString, QString> spaces[] = {
+      {Workspace::kMapping, "region", tr("Mapping"), "Ctrl+F1"},
+      {Workspace::kPattern, "pattern", tr("Pattern"), "Ctrl+F2"},
+      {Workspace::kFitting, "fitting", tr("3D Fitting"), "Ctrl+F3"}};
+  for (const auto& [w, icon, text, key] : spaces) {
+    QAction* a = action(icon, text, QKeySequence(key), [this, w = w] { set_workspace(w); });
+    a->setCheckable(true);
+    a->setChecked(w == Workspace::kMapping);
+    workspaces->addAction(a);
+    workspace_actions_[w] = a;
+    top->addAction(a);
+    if (auto* b = top->widgetForAction(a)) {
+      b->setObjectName("workspace");
+      static_cast<QToolButton*>(b)->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    }
+  }
+  view->addSeparator();
+  view->addActions(workspaces->actions());
+
   QToolBar* side = new QToolBar(tr("Tools"), this);
+  tools_bar_ = side;
   side->setObjectName("tools-toolbar");
   side->setIconSize(QSize(24, 24));
   side->setMovable(false);
   side->addActions({t_select, t_region, t_mesh, t_snap, t_pan});
   addToolBar(Qt::LeftToolBarArea, side);
+}
+
+void MainWindow::set_workspace(Workspace w) {
+  if (w == workspace_) return;
+  if (workspace_ == Workspace::kMapping) {
+    mapping_docks_.clear();
+    for (QDockWidget* d : findChildren<QDockWidget*>()) {
+      mapping_docks_[d] = d->isVisible();
+      d->hide();
+    }
+    tools_bar_->hide();
+  }
+  workspace_ = w;
+  workspace_actions_.at(w)->setChecked(true);
+  if (w == Workspace::kMapping) {
+    for (const auto& [d, visible] : mapping_docks_) d->setVisible(visible);
+    tools_bar_->show();
+    stack_->setCurrentWidget(view_);
+  } else {
+    stack_->setCurrentWidget(w == Workspace::kPattern ? static_cast<QWidget*>(pattern_)
+                                                      : fitting());
+  }
+}
+
+FittingWorkspace* MainWindow::fitting() {
+  if (fitting_) return fitting_;
+  fitting_ = new FittingWorkspace(this);
+  stack_->addWidget(fitting_);
+  connect(fitting_, &FittingWorkspace::status, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+  connect(fitting_, &FittingWorkspace::error, this, &MainWindow::show_error);
+  return fitting_;
+}
+
+bool MainWindow::piece_from_selected_region(double px_per_cm) {
+  const RegionSpec* r = doc_.selected_region();
+  if (!r) {
+    show_error(tr("Piece from photo region"), tr("No region is selected."));
+    return false;
+  }
+  try {
+    Piece piece = piece_from_region(r->shape.outline, px_per_cm,
+                                    r->name.empty() ? std::string("photo piece") : r->name);
+    std::optional<GarmentTexture> texture;
+    if (const auto f = doc_.fabrics().find(r->fabric_id); f != doc_.fabrics().end()) {
+      texture = texture_of_fabric(f->second);
+    } else if (r->color) {
+      texture = texture_of_colour(*r->color);
+    }
+    pattern_->add_piece(std::move(piece), std::move(texture));
+    set_workspace(Workspace::kPattern);
+    return true;
+  } catch (const InputError& e) {
+    show_error(tr("Piece from photo region"), QString::fromUtf8(e.what()));
+    return false;
+  }
 }
 
 void MainWindow::set_tool(Tool tool) {
@@ -680,6 +798,34 @@ void MainWindow::screenshot_when_ready(const fs::path& png) {
     QCoreApplication::exit(1);
   });
   try_screenshot();
+}
+
+void MainWindow::screenshot_after_show(const fs::path& png) {
+  QTimer::singleShot(300, this, [this, png] {
+    const bool ok = grab().toImage().save(q(png), "PNG");
+    if (!ok) std::fprintf(stderr, "toile-studio: --screenshot: cannot write %s\n", png.c_str());
+    QCoreApplication::exit(ok ? 0 : 1);
+  });
+}
+
+void MainWindow::screenshot_fitting_when_shown(const fs::path& png, bool draped) {
+  screenshot_ = png;
+  QTimer::singleShot(300000, this, [this] {
+    if (!screenshot_) return;
+    std::fprintf(stderr, "toile-studio: --screenshot: the garment was not shown within 300 s\n");
+    QCoreApplication::exit(1);
+  });
+  connect(fitting(), &FittingWorkspace::shown, this, [this, draped](bool is_draped) {
+    if (!screenshot_ || is_draped != draped) return;
+    const fs::path out = *screenshot_;
+    screenshot_.reset();
+    QTimer::singleShot(100, this, [this, out] {
+      const QImage shot = grab().toImage();
+      const bool ok = shot.save(q(out), "PNG");
+      if (!ok) std::fprintf(stderr, "toile-studio: --screenshot: cannot write %s\n", out.c_str());
+      QCoreApplication::exit(ok ? 0 : 1);
+    });
+  });
 }
 
 void MainWindow::try_screenshot() {

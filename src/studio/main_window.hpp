@@ -19,8 +19,11 @@
 
 class QAction;
 class QLabel;
+class QDockWidget;
 class QMenu;
+class QToolBar;
 class QProgressBar;
+class QStackedWidget;
 
 namespace toile::studio {
 
@@ -29,6 +32,12 @@ class FabricWindow;
 class StyleBar;
 class FabricBar;
 class ColorBar;
+class FittingWorkspace;
+class PatternWorkspace;
+
+/// The main window's screens: the 2.5D mapping of a photo, the 2D pattern
+/// pieces and the 3D fitting of a garment on a body.
+enum class Workspace { kMapping, kPattern, kFitting };
 
 struct StudioOptions {
   std::filesystem::path library_dir;   ///< default_library_dir() when empty
@@ -52,6 +61,20 @@ class MainWindow : public QMainWindow {
   FabricBar* fabric_bar() { return fabric_bar_; }
   ColorBar* color_bar() { return color_bar_; }
   StyleBar* style_bar() { return style_bar_; }
+  /// The 3D workspace, made when first asked for: its QOpenGLWidget turns
+  /// the window into an OpenGL one, which platforms without GL (offscreen)
+  /// cannot show, so the mapping alone does not make it.
+  FittingWorkspace* fitting();
+  PatternWorkspace* pattern() { return pattern_; }
+  /// Adds a piece to the pattern workspace from the selected region of the
+  /// mapping document, at `px_per_cm` photo pixels per cm, wearing the
+  /// region's fabric (or colour). Returns false (and says why) when no
+  /// region is selected or it cannot be made.
+  bool piece_from_selected_region(double px_per_cm);
+
+  /// Shows a workspace; the mapping's panels and tools show with it only.
+  void set_workspace(Workspace w);
+  Workspace workspace() const { return workspace_; }
 
   /// Opens a mapping document off the GUI thread; `loaded` follows. Errors
   /// are shown, and the current document stays.
@@ -74,6 +97,14 @@ class MainWindow : public QMainWindow {
   /// full-resolution mapping shown, then quits the application (exit code 0,
   /// or 1 when it failed).
   void screenshot_when_ready(const std::filesystem::path& png);
+
+  /// Writes a PNG of the whole window once the 3D workspace shows its
+  /// garment (draped, when `draped`), then quits (exit code 0, or 1 when
+  /// it failed or the garment could not be shown).
+  void screenshot_fitting_when_shown(const std::filesystem::path& png, bool draped);
+
+  /// Writes a PNG of the whole window once it is shown and laid out, then quits.
+  void screenshot_after_show(const std::filesystem::path& png);
 
   /// Shows an error: a message box, or the status bar in tests.
   void show_error(const QString& title, const QString& text);
@@ -133,6 +164,13 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
   QAction *undo_ = nullptr, *redo_ = nullptr;
   std::map<Tool, QAction*> tool_actions_;
+  QStackedWidget* stack_ = nullptr;
+  FittingWorkspace* fitting_ = nullptr;
+  PatternWorkspace* pattern_ = nullptr;
+  Workspace workspace_ = Workspace::kMapping;
+  std::map<Workspace, QAction*> workspace_actions_;
+  QToolBar* tools_bar_ = nullptr;
+  std::map<QDockWidget*, bool> mapping_docks_;  // which panels were open on leaving the mapping
 
   std::uint64_t last_requested_ = 0;
   std::optional<std::filesystem::path> screenshot_;

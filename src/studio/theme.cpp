@@ -56,6 +56,17 @@ void apply(QApplication& app) {
     QMenu::item:selected { background: #2e86de; }
     QMenuBar { background: #2c2c2f; }
     QMenuBar::item:selected { background: #3c3c40; }
+    QPushButton { background: #3c3c40; border: 1px solid #4a4a4e; border-radius: 4px;
+                  padding: 4px 10px; color: #dedee0; }
+    QPushButton:hover { background: #46464a; }
+    QPushButton:checked { background: #1f4f80; border-color: #2e86de; }
+    QPushButton:disabled { color: #7a7a7e; background: #343437; }
+    QPushButton#accent { background: #2e86de; border-color: #3b93ea; font-weight: 600; }
+    QPushButton#accent:hover { background: #3b93ea; }
+    QPushButton#accent:disabled { background: #2a4560; color: #9aa6b2; }
+    QLabel#muted { color: #9a9aa0; }
+    QWidget#workspace-panel { background: #2c2c2f; }
+    QToolButton#workspace { padding: 3px 12px; font-weight: 600; }
   )");
 }
 
@@ -182,6 +193,24 @@ void draw(QPainter& p, const QString& name) {
     p.drawEllipse(QRectF(4, 9, 24, 14));
     p.setBrush(accent);
     p.drawEllipse(QPointF(16, 16), 4, 4);
+  } else if (name == "simulate") {
+    p.setBrush(QColor(225, 225, 230));
+    p.drawPath(path_through({{10, 6}, {26, 16}, {10, 26}}, true));
+  } else if (name == "pattern") {
+    // A bodice piece on a grid.
+    p.setPen(QPen(QColor(110, 110, 116), 1.0));
+    for (int i = 6; i <= 26; i += 5) {
+      p.drawLine(QPointF(i, 4), QPointF(i, 28));
+      p.drawLine(QPointF(4, i), QPointF(28, i));
+    }
+    p.setPen(pen);
+    p.setBrush(QColor(46, 134, 222, 110));
+    p.drawPath(path_through({{8, 26}, {8, 10}, {13, 6}, {19, 6}, {24, 10}, {24, 26}}, true));
+  } else if (name == "fitting") {
+    // A dress form.
+    p.drawEllipse(QRectF(13, 3, 6, 6));
+    p.setBrush(QColor(46, 134, 222, 110));
+    p.drawPath(path_through({{11, 11}, {21, 11}, {19, 18}, {25, 28}, {7, 28}, {13, 18}}, true));
   } else if (name == "split") {
     p.drawRect(QRectF(4, 6, 24, 20));
     p.fillRect(QRectF(4, 6, 12, 20), accent);

@@ -23,7 +23,8 @@ void apply(QApplication& app);
 
 /// An icon by name: "select", "region", "mesh", "snap", "pan", "new",
 /// "open", "save", "export", "undo", "redo", "fit", "actual", "zoom-in",
-/// "zoom-out", "regions", "meshes", "original", "split", "reset-mesh".
+/// "zoom-out", "regions", "meshes", "original", "split", "reset-mesh",
+/// "simulate", "pattern", "fitting".
 QIcon icon(const QString& name);
 
 }  // namespace toile::studio::theme

@@ -23,3 +23,25 @@ target_compile_definitions(studio_screenshot_tests PRIVATE
   TOILE_STUDIO="$<TARGET_FILE:toile-studio>"
   TOILE_LSAN_SUPP="${CMAKE_CURRENT_SOURCE_DIR}/studio/lsan.supp")
 add_dependencies(studio_screenshot_tests toile-studio)
+
+# The 3D fitting workspace: its QOpenGLWidget needs GL, so the test runs on
+# the xcb platform under a virtual X server (offscreen has no GL for it).
+add_executable(studio_fitting_tests studio/studio_fitting_test.cpp)
+set_target_properties(studio_fitting_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(studio_fitting_tests PRIVATE toile_studio_lib toile_warnings Qt6::Test)
+target_include_directories(studio_fitting_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(studio_fitting_tests PRIVATE TOILE_SHARED_DATA="${TOILE_SHARED_DATA}")
+add_test(NAME studio_fitting_tests
+         COMMAND xvfb-run -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:studio_fitting_tests>)
+set_tests_properties(studio_fitting_tests PROPERTIES TIMEOUT 900 ENVIRONMENT
+  "QT_QPA_PLATFORM=xcb;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/studio/lsan.supp")
+
+# The pattern workspace: no GL, so the offscreen platform.
+add_executable(studio_pattern_tests studio/studio_pattern_test.cpp)
+set_target_properties(studio_pattern_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(studio_pattern_tests PRIVATE toile_studio_lib toile_warnings Qt6::Test)
+target_include_directories(studio_pattern_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(studio_pattern_tests PRIVATE TOILE_SHARED_DATA="${TOILE_SHARED_DATA}")
+add_test(NAME studio_pattern_tests COMMAND studio_pattern_tests)
+set_tests_properties(studio_pattern_tests PROPERTIES TIMEOUT 300 ENVIRONMENT
+  "QT_QPA_PLATFORM=offscreen;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/studio/lsan.supp")

@@ -1,0 +1,594 @@
+#include "studio/fitting_workspace.hpp"
+
+#include <cmath>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QFutureWatcher>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+#include <opencv2/imgproc.hpp>
+
+#include "studio/fitting_view.hpp"
+#include "studio/theme.hpp"
+#include "toile/avatar/avatar.hpp"
+#include "toile/drape/drape_output.hpp"
+#include "toile/drape/fit_map.hpp"
+#include "toile/error.hpp"
+#include "toile/pattern/pattern_file.hpp"
+#include "toile/pattern/sample_garments.hpp"
+
+namespace fs = std::filesystem;
+
+namespace toile::studio {
+namespace {
+
+constexpr double kFitMapScale = 0.10;  // as the view's legend
+constexpr const char* kDefaultSample = "sleeveless_dress";
+
+render::SceneMesh scene_mesh(const NamedMesh& named) {
+  render::SceneMesh out;
+  for (const Eigen::Vector3d& p : named.mesh.positions)
+    for (int k = 0; k < 3; ++k) out.positions.push_back(static_cast<float>(p[k]));
+  for (const Eigen::Vector3d& n : named.mesh.normals)
+    for (int k = 0; k < 3; ++k) out.normals.push_back(static_cast<float>(n[k]));
+  for (const auto& t : named.mesh.triangles)
+    for (int v : t) out.indices.push_back(static_cast<std::uint32_t>(v));
+  out.base_color = named.base_colour.head<3>().cast<float>();
+  out.two_sided = named.double_sided;
+  if (named.double_sided) {  // cloth: matte
+    out.shininess = 8.0f;
+    out.specular = 0.05f;
+  } else {  // skin
+    out.shininess = 40.0f;
+    out.specular = 0.15f;
+  }
+  return out;
+}
+
+QString phase_text(const std::string& phase) {
+  return phase == "sewing" ? QObject::tr("Sewing") : QObject::tr("Settling");
+}
+
+}  // namespace
+
+FittingWorkspace::FittingWorkspace(QWidget* parent) : QWidget(parent) {
+  build_ui();
+  connect(&runner_, &DrapeRunner::finished, this, &FittingWorkspace::on_finished);
+  // About 30 frames a second: as fast as a person follows the cloth, and
+  // the GUI thread keeps most of its time for the user.
+  frame_timer_.setInterval(33);
+  connect(&frame_timer_, &QTimer::timeout, this, &FittingWorkspace::on_tick);
+  garment_ = make_sample_garment(kDefaultSample);
+  sample_ = kDefaultSample;
+  update_buttons();
+}
+
+FittingWorkspace::~FittingWorkspace() {
+  runner_.stop();
+  runner_.wait();
+}
+
+void FittingWorkspace::build_ui() {
+  auto* panel = new QWidget;
+  panel->setObjectName("workspace-panel");
+  panel->setFixedWidth(300);
+  auto* side = new QVBoxLayout(panel);
+  side->setContentsMargins(10, 10, 10, 10);
+  side->setSpacing(10);
+
+  auto* body_group = new QGroupBox(tr("Avatar"));
+  auto* body_form = new QFormLayout(body_group);
+  avatar_box_ = new QComboBox;
+  for (const AvatarSize& s : avatar_sizes()) avatar_box_->addItem(QString::fromStdString(s.name));
+  avatar_box_->setCurrentText(
+      QString::fromUtf8(kDefaultAvatarSize.data(), static_cast<int>(kDefaultAvatarSize.size())));
+  connect(avatar_box_, &QComboBox::activated, this,
+          [this] { set_avatar(avatar_box_->currentText().toStdString()); });
+  body_form->addRow(tr("Size"), avatar_box_);
+  auto* import_body = new QPushButton(theme::icon("open"), tr("Import body…"));
+  connect(import_body, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(
+        this, tr("Body mesh"), {}, tr("Meshes (*.obj *.glb *.gltf *.fbx *.ply *.stl *.dae)"));
+    if (!f.isEmpty()) load_body_file(f.toStdString());
+  });
+  body_form->addRow(import_body);
+  body_label_ = new QLabel;
+  body_label_->setWordWrap(true);
+  body_label_->setObjectName("muted");
+  body_form->addRow(body_label_);
+  side->addWidget(body_group);
+
+  auto* garment_group = new QGroupBox(tr("Garment"));
+  auto* garment_form = new QFormLayout(garment_group);
+  garment_box_ = new QComboBox;
+  for (const std::string& n : sample_garment_names())
+    garment_box_->addItem(QString::fromStdString(n), QString::fromStdString(n));
+  garment_box_->setCurrentIndex(garment_box_->findData(kDefaultSample));
+  connect(garment_box_, &QComboBox::activated, this, [this] {
+    const QString sample = garment_box_->currentData().toString();
+    if (!sample.isEmpty()) set_sample(sample.toStdString());
+  });
+  garment_form->addRow(tr("Pattern"), garment_box_);
+  auto* open_pattern = new QPushButton(theme::icon("open"), tr("Open pattern…"));
+  connect(open_pattern, &QPushButton::clicked, this, [this] {
+    const QString f =
+        QFileDialog::getOpenFileName(this, tr("Pattern"), {}, tr("Patterns (*.cloth *.json)"));
+    if (!f.isEmpty()) open_garment(f.toStdString());
+  });
+  garment_form->addRow(open_pattern);
+  fabric_box_ = new QComboBox;
+  for (const FabricProperties& f : fabric_presets())
+    fabric_box_->addItem(QString::fromStdString(f.name));
+  fabric_box_->setCurrentText(QString::fromStdString(fabric_));
+  connect(fabric_box_, &QComboBox::activated, this,
+          [this] { set_fabric(fabric_box_->currentText().toStdString()); });
+  garment_form->addRow(tr("Fabric"), fabric_box_);
+  side->addWidget(garment_group);
+
+  auto* sim_group = new QGroupBox(tr("Simulation"));
+  auto* sim = new QVBoxLayout(sim_group);
+  simulate_ = new QPushButton(theme::icon("simulate"), tr("Simulate"));
+  simulate_->setObjectName("accent");
+  simulate_->setMinimumHeight(34);
+  connect(simulate_, &QPushButton::clicked, this, &FittingWorkspace::simulate);
+  sim->addWidget(simulate_);
+  auto* row = new QHBoxLayout;
+  pause_ = new QPushButton(tr("Pause"));
+  pause_->setCheckable(true);
+  connect(pause_, &QPushButton::toggled, this, &FittingWorkspace::set_paused);
+  stop_ = new QPushButton(tr("Stop"));
+  connect(stop_, &QPushButton::clicked, this, &FittingWorkspace::stop);
+  reset_ = new QPushButton(tr("Reset"));
+  connect(reset_, &QPushButton::clicked, this, &FittingWorkspace::reset);
+  for (QPushButton* b : {pause_, stop_, reset_}) row->addWidget(b);
+  sim->addLayout(row);
+  progress_ = new QProgressBar;
+  progress_->setTextVisible(true);
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  sim->addWidget(progress_);
+  auto* readout = new QFormLayout;
+  phase_label_ = new QLabel("—");
+  gap_label_ = new QLabel("—");
+  readout->addRow(tr("Phase"), phase_label_);
+  readout->addRow(tr("Seam gap"), gap_label_);
+  sim->addLayout(readout);
+  report_label_ = new QLabel;
+  report_label_->setWordWrap(true);
+  report_label_->setObjectName("muted");
+  sim->addWidget(report_label_);
+  side->addWidget(sim_group);
+
+  auto* display_group = new QGroupBox(tr("Display"));
+  auto* display = new QVBoxLayout(display_group);
+  fit_map_box_ = new QCheckBox(tr("Fit map (strain)"));
+  connect(fit_map_box_, &QCheckBox::toggled, this, &FittingWorkspace::set_fit_map);
+  display->addWidget(fit_map_box_);
+  side->addWidget(display_group);
+
+  auto* export_group = new QGroupBox(tr("Export"));
+  auto* exports = new QHBoxLayout(export_group);
+  auto* glb = new QPushButton(tr("glTF…"));
+  connect(glb, &QPushButton::clicked, this, [this] {
+    QString f =
+        QFileDialog::getSaveFileName(this, tr("Export glTF"), {}, tr("glTF binary (*.glb)"));
+    if (f.isEmpty()) return;
+    if (!f.endsWith(".glb")) f += ".glb";
+    export_glb(f.toStdString());
+  });
+  auto* obj = new QPushButton(tr("OBJ…"));
+  connect(obj, &QPushButton::clicked, this, [this] {
+    QString f = QFileDialog::getSaveFileName(this, tr("Export OBJ"), {}, tr("OBJ (*.obj)"));
+    if (f.isEmpty()) return;
+    if (!f.endsWith(".obj")) f += ".obj";
+    export_obj(f.toStdString());
+  });
+  auto* png = new QPushButton(tr("Views…"));
+  png->setToolTip(tr("PNG of the front, back, left, right and three-quarter views"));
+  connect(png, &QPushButton::clicked, this, [this] {
+    const QString d = QFileDialog::getExistingDirectory(this, tr("Folder for the PNG views"));
+    if (!d.isEmpty()) export_views(d.toStdString());
+  });
+  for (QPushButton* b : {glb, obj, png}) exports->addWidget(b);
+  side->addWidget(export_group);
+  side->addStretch(1);
+
+  // The view with its camera bar above it.
+  view_ = new FittingView;
+  connect(view_, &FittingView::render_error, this,
+          [this](const QString& e) { emit error(tr("3D view"), e); });
+  auto* bar = new QToolBar;
+  bar->setObjectName("view-bar");
+  bar->setIconSize(QSize(18, 18));
+  const std::pair<render::View, QString> views[] = {{render::View::front, tr("Front")},
+                                                    {render::View::back, tr("Back")},
+                                                    {render::View::left, tr("Left")},
+                                                    {render::View::right, tr("Right")},
+                                                    {render::View::three_quarter, tr("¾ view")}};
+  for (const auto& [v, name] : views) {
+    QAction* a = bar->addAction(name);
+    a->setObjectName(QString("view-") + QString::fromUtf8(render::view_name(v).data()));
+    connect(a, &QAction::triggered, this, [this, v = v] { view_->set_view(v); });
+  }
+  bar->addSeparator();
+  fit_map_action_ = bar->addAction(tr("Fit map"));
+  fit_map_action_->setCheckable(true);
+  connect(fit_map_action_, &QAction::toggled, fit_map_box_, &QCheckBox::setChecked);
+  auto* hint = new QLabel(tr("  Drag: orbit · Right drag: pan · Wheel: zoom"));
+  hint->setObjectName("muted");
+  bar->addWidget(hint);
+
+  auto* right = new QVBoxLayout;
+  right->setContentsMargins(0, 0, 0, 0);
+  right->setSpacing(0);
+  right->addWidget(bar);
+  right->addWidget(view_, 1);
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addWidget(panel);
+  layout->addLayout(right, 1);
+}
+
+void FittingWorkspace::update_buttons() {
+  const bool running = runner_.running();
+  const bool ready = body_.has_value() && body_jobs_ == 0;
+  simulate_->setEnabled(ready && !running);
+  pause_->setEnabled(running && running_stage_ == DrapeStage::kDraped);
+  stop_->setEnabled(running && running_stage_ == DrapeStage::kDraped);
+  reset_->setEnabled(ready && !running);
+  avatar_box_->setEnabled(!running);
+  garment_box_->setEnabled(!running);
+  fabric_box_->setEnabled(!running);
+  if (!running && pause_->isChecked()) {
+    const QSignalBlocker block(pause_);
+    pause_->setChecked(false);
+    pause_->setText(tr("Pause"));
+  }
+}
+
+// ---- body and garment ------------------------------------------------------
+
+void FittingWorkspace::set_avatar(const std::string& size) {
+  ++body_jobs_;
+  update_buttons();
+  body_label_->setText(tr("Making the avatar…"));
+  auto* watcher = new QFutureWatcher<std::pair<std::optional<DrapeBody>, QString>>(this);
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {
+    auto [body, err] = watcher->result();
+    watcher->deleteLater();
+    --body_jobs_;
+    if (body) {
+      body_ready(std::move(*body));
+    } else {
+      update_buttons();
+      emit error(tr("Avatar"), err);
+    }
+  });
+  watcher->setFuture(QtConcurrent::run([size] {
+    try {
+      return std::pair<std::optional<DrapeBody>, QString>(avatar_body(size), {});
+    } catch (const std::exception& e) {
+      return std::pair<std::optional<DrapeBody>, QString>(std::nullopt, e.what());
+    }
+  }));
+}
+
+void FittingWorkspace::load_body_file(const fs::path& file) {
+  ++body_jobs_;
+  update_buttons();
+  body_label_->setText(tr("Reading %1…").arg(QString::fromStdString(file.filename().string())));
+  auto* watcher = new QFutureWatcher<std::pair<std::optional<DrapeBody>, QString>>(this);
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {
+    auto [body, err] = watcher->result();
+    watcher->deleteLater();
+    --body_jobs_;
+    if (body) {
+      body_ready(std::move(*body));
+    } else {
+      body_label_->setText(body_ ? QString::fromStdString(body_->source) : QString());
+      update_buttons();
+      emit error(tr("Import body"), err);
+    }
+  });
+  watcher->setFuture(QtConcurrent::run([file] {
+    try {
+      return std::pair<std::optional<DrapeBody>, QString>(load_body(file), {});
+    } catch (const std::exception& e) {
+      return std::pair<std::optional<DrapeBody>, QString>(std::nullopt, e.what());
+    }
+  }));
+}
+
+void FittingWorkspace::body_ready(DrapeBody body) {
+  body_ = std::move(body);
+  QString text = QString::fromStdString(body_->source) +
+                 tr(" · %1 triangles").arg(body_->mesh.triangle_count());
+  for (const std::string& w : body_->warnings) text += "\n" + QString::fromStdString(w);
+  body_label_->setText(text);
+  view_->set_body(scene_mesh(body_mesh(*body_)));
+  if (!sample_.empty()) {
+    try {
+      garment_ = make_sample_garment(sample_, body_measurements(*body_));
+    } catch (const InputError& e) {
+      emit error(tr("Draft the sample"), QString::fromUtf8(e.what()));
+    }
+  }
+  update_buttons();
+  if (simulate_pending_) {
+    simulate_pending_ = false;
+    simulate();
+  } else {
+    reset();
+  }
+}
+
+void FittingWorkspace::set_sample(const std::string& name) {
+  try {
+    garment_ =
+        body_ ? make_sample_garment(name, body_measurements(*body_)) : make_sample_garment(name);
+  } catch (const InputError& e) {
+    emit error(tr("Sample garment"), QString::fromUtf8(e.what()));
+    return;
+  }
+  sample_ = name;
+  texture_.reset();
+  const int i = garment_box_->findData(QString::fromStdString(name));
+  if (i >= 0) garment_box_->setCurrentIndex(i);
+  reset();
+}
+
+void FittingWorkspace::set_garment(const Garment& garment, const QString& label,
+                                   std::optional<GarmentTexture> texture) {
+  garment_ = garment;
+  sample_.clear();
+  texture_ = std::move(texture);
+  int i = garment_box_->findData(QString());
+  if (i < 0) {
+    garment_box_->addItem(label, QString());
+    i = garment_box_->count() - 1;
+  }
+  garment_box_->setItemText(i, label);
+  garment_box_->setCurrentIndex(i);
+  if (!garment.fabric.empty()) {
+    for (const FabricProperties& f : fabric_presets())
+      if (f.name == garment.fabric) set_fabric(f.name);
+  }
+  reset();
+}
+
+void FittingWorkspace::open_garment(const std::string& file_or_sample) {
+  for (const std::string& n : sample_garment_names()) {
+    if (n == file_or_sample) return set_sample(n);
+  }
+  try {
+    PatternFile file = load_pattern_file(file_or_sample);
+    const Garment& g = file.pattern.garments.at(0);
+    set_garment(g, QString::fromStdString(g.name.empty() ? fs::path(file_or_sample).stem().string()
+                                                         : g.name));
+  } catch (const std::exception& e) {
+    emit error(tr("Open pattern"), QString::fromUtf8(e.what()));
+  }
+}
+
+void FittingWorkspace::set_fabric(const std::string& preset) {
+  fabric_ = preset;
+  fabric_box_->setCurrentText(QString::fromStdString(preset));
+}
+
+// ---- simulation ------------------------------------------------------------
+
+void FittingWorkspace::simulate() {
+  if (runner_.running()) return;
+  if (!body_ || body_jobs_ > 0) {
+    simulate_pending_ = true;  // once the body is ready
+    return;
+  }
+  start_run(DrapeStage::kDraped);
+}
+
+void FittingWorkspace::reset() {
+  if (!body_ || body_jobs_ > 0 || runner_.running()) return;
+  start_run(DrapeStage::kArranged);
+}
+
+void FittingWorkspace::start_run(DrapeStage stage) {
+  DrapeSettings settings;
+  try {
+    settings.fabric = fabric_preset(fabric_);
+  } catch (const InputError& e) {
+    emit error(tr("Fabric"), QString::fromUtf8(e.what()));
+    return;
+  }
+  settings.stop_after = stage;
+  running_stage_ = stage;
+  result_.reset();
+  report_label_->clear();
+  if (stage == DrapeStage::kDraped) {
+    progress_->setRange(0, 0);
+    phase_label_->setText(tr("Starting…"));
+    frame_timer_.start();
+    view_->set_live(true);
+  }
+  runner_.start(garment_, *body_, settings);
+  update_buttons();
+}
+
+void FittingWorkspace::set_paused(bool paused) {
+  runner_.set_paused(paused);
+  pause_->setText(paused ? tr("Resume") : tr("Pause"));
+  if (paused) emit status(tr("Paused"));
+}
+
+void FittingWorkspace::stop() {
+  runner_.stop();
+}
+
+void FittingWorkspace::on_tick() {
+  std::optional<DrapeFrame> f = runner_.take_frame();
+  if (!f) return;
+  view_->show_frame(f->positions, f->normals, f->triangles);
+  phase_label_->setText(QString("%1 · step %2").arg(phase_text(f->phase)).arg(f->step));
+  gap_label_->setText(f->phase == "sewing" ? QString("%1 mm").arg(1e3 * f->seam_gap, 0, 'f', 1)
+                                           : tr("sewn"));
+  if (f->phase == "settling") {
+    // Settling ends at rest or at the cap, whichever first.
+    const int cap = DrapeSettings().max_settle_steps;
+    progress_->setRange(0, cap);
+    progress_->setValue(std::min(cap, f->step));
+    progress_->setFormat(tr("Settling %p%"));
+  } else {
+    progress_->setRange(0, 0);
+  }
+  emit status(QString("%1 — step %2 · seam gap %3 mm · fastest particle %4 m/s")
+                  .arg(phase_text(f->phase))
+                  .arg(f->step)
+                  .arg(1e3 * f->seam_gap, 0, 'f', 1)
+                  .arg(f->max_speed, 0, 'f', 3));
+}
+
+void FittingWorkspace::on_finished(const DrapeOutcome& outcome) {
+  frame_timer_.stop();
+  view_->set_live(false);
+  progress_->setRange(0, 1);
+  progress_->setValue(outcome.result && running_stage_ == DrapeStage::kDraped ? 1 : 0);
+  progress_->setFormat(outcome.result && outcome.result->report.cancelled ? tr("Stopped")
+                                                                          : tr("Done"));
+  if (!outcome.result) {
+    update_buttons();
+    phase_label_->setText("—");
+    emit error(tr("Simulate"), outcome.error);
+    return;
+  }
+  result_ = outcome.result;
+  const DrapeReport& r = result_->report;
+  const bool draped = running_stage_ == DrapeStage::kDraped;
+  if (draped) {
+    phase_label_->setText(r.cancelled ? tr("Stopped") : r.at_rest ? tr("At rest") : tr("Capped"));
+    gap_label_->setText(QString("%1 mm").arg(r.seam_gap_max_mm, 0, 'f', 1));
+    report_label_->setText(tr("%1 particles · %2 s (sewing %3 s, settling %4 s)\n"
+                              "strain p99 %5% · %6 particles inside the body")
+                               .arg(r.particles)
+                               .arg(r.seconds_total, 0, 'f', 2)
+                               .arg(r.seconds_sewing, 0, 'f', 2)
+                               .arg(r.seconds_settle, 0, 'f', 2)
+                               .arg(100 * r.strain_p99, 0, 'f', 1)
+                               .arg(r.penetrating_particles));
+    emit status(tr("Draped in %1 s: %2")
+                    .arg(r.seconds_total, 0, 'f', 2)
+                    .arg(r.cancelled ? tr("stopped")
+                         : r.at_rest ? tr("at rest")
+                                     : tr("not at rest")));
+  } else {
+    phase_label_->setText(tr("Arranged"));
+    gap_label_->setText("—");
+    emit status(
+        tr("Arranged %1 pieces around the body: press Simulate").arg(garment_.pieces.size()));
+  }
+  show_result();
+  update_buttons();
+  emit shown(draped);
+}
+
+void FittingWorkspace::show_result() {
+  if (!result_) return;
+  std::vector<int> particle_of_vertex;
+  NamedMesh named = garment_mesh(result_->cloth, &particle_of_vertex);
+  render::SceneMesh g = scene_mesh(named);
+  const bool fit_map = fit_map_ && running_stage_ == DrapeStage::kDraped;
+  if (fit_map) {
+    g.base_color = Eigen::Vector3f::Ones();
+    const std::vector<double> strain = particle_strain(result_->cloth);
+    for (const int p : particle_of_vertex) {
+      const Eigen::Vector3f c = fit_map_colour(strain[static_cast<std::size_t>(p)], kFitMapScale);
+      g.colors.insert(g.colors.end(), {c.x(), c.y(), c.z()});
+    }
+  } else if (texture_ && !texture_->bgr.empty() && texture_->width_cm > 0 &&
+             texture_->height_cm > 0) {
+    // The garment's uvs are metres of fabric; the texture repeats every
+    // uv unit, so scale them to repeat it at its real size.
+    cv::Mat rgba;
+    cv::cvtColor(texture_->bgr, rgba, cv::COLOR_BGR2RGBA);
+    g.texture.width = rgba.cols;
+    g.texture.height = rgba.rows;
+    g.texture.rgba.assign(rgba.datastart, rgba.dataend);
+    g.base_color = Eigen::Vector3f::Ones();
+    for (const Eigen::Vector2d& uv : named.mesh.uvs) {
+      g.uvs.push_back(static_cast<float>(100.0 * uv.x() / texture_->width_cm));
+      g.uvs.push_back(static_cast<float>(100.0 * uv.y() / texture_->height_cm));
+    }
+  }
+  view_->set_garment(std::move(g));
+  view_->set_legend_visible(fit_map);
+}
+
+void FittingWorkspace::set_fit_map(bool on) {
+  fit_map_ = on;
+  {
+    const QSignalBlocker a(fit_map_action_), b(fit_map_box_);
+    fit_map_action_->setChecked(on);
+    fit_map_box_->setChecked(on);
+  }
+  if (on && (!result_ || running_stage_ != DrapeStage::kDraped) && !runner_.running())
+    emit status(tr("The fit map shows once the garment is draped"));
+  if (!runner_.running()) show_result();
+}
+
+// ---- export ----------------------------------------------------------------
+
+bool FittingWorkspace::need_result(const QString& what) {
+  if (result_ && body_ && running_stage_ == DrapeStage::kDraped) return true;
+  emit error(what, tr("Simulate first: there is no draped garment to export."));
+  return false;
+}
+
+void FittingWorkspace::export_glb(const fs::path& file) {
+  export_mesh(file, tr("Export glTF"), write_drape_glb);
+}
+
+void FittingWorkspace::export_obj(const fs::path& file) {
+  export_mesh(file, tr("Export OBJ"), write_drape_obj);
+}
+
+void FittingWorkspace::export_mesh(const fs::path& file, const QString& what,
+                                   void (*write)(const fs::path&, const DrapeBody&,
+                                                 const ClothModel&)) {
+  if (!need_result(what)) return;
+  try {
+    write(file, *body_, result_->cloth);
+    emit status(tr("Wrote %1").arg(QString::fromStdString(file.string())));
+  } catch (const std::exception& e) {
+    emit error(what, QString::fromUtf8(e.what()));
+  }
+}
+
+void FittingWorkspace::export_views(const fs::path& dir) {
+  const double az = view_->azimuth(), el = view_->elevation(), zoom = view_->zoom();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  QStringList failed;
+  for (const render::View v : render::all_views) {
+    view_->set_view(v);
+    const fs::path file = dir / (std::string(render::view_name(v)) + ".png");
+    if (!view_->snapshot().save(QString::fromStdString(file.string()), "PNG"))
+      failed << QString::fromStdString(file.string());
+  }
+  view_->orbit(az, el);
+  view_->set_zoom(zoom);
+  if (!failed.isEmpty()) {
+    emit error(tr("Export views"), tr("Cannot write %1").arg(failed.join(", ")));
+  } else {
+    emit status(tr("Wrote five views to %1").arg(QString::fromStdString(dir.string())));
+  }
+}
+
+}  // namespace toile::studio

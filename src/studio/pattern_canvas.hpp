@@ -1,0 +1,87 @@
+#pragma once
+// The pattern workspace's drawing board: a grid of a chosen spacing (cm,
+// y up as patterns are authored) with the garment's pieces, their grain,
+// seams (each side drawn with its direction; mismatched lengths in red)
+// and pins. Tools: select and move pieces; draw a piece by clicking grid
+// points in turn (the paper's method, paper-notes §3.1), closed by clicking
+// the first point again or Enter; sew by picking a span on one piece and a
+// span on another (two outline vertices each); pin a piece point to a body
+// landmark.
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <QWidget>
+
+#include "toile/pattern/garment.hpp"
+
+namespace toile::studio {
+
+enum class PatternTool { kSelect, kDraw, kSew, kPin };
+
+class PatternCanvas : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit PatternCanvas(Garment* garment, QWidget* parent = nullptr);
+
+  void set_tool(PatternTool tool);
+  PatternTool tool() const { return tool_; }
+  void set_grid_cm(double spacing);
+  double grid_cm() const { return grid_cm_; }
+  /// The landmark a new pin is bound to.
+  void set_pin_landmark(const std::string& landmark) { pin_landmark_ = landmark; }
+  int selected() const { return selected_; }
+  void select(int piece);
+  /// Frames every piece (or the empty board).
+  void fit();
+
+  /// Where a pattern point (cm) is in the widget, and back.
+  QPointF to_view(const Vec2& cm) const;
+  Vec2 to_cm(const QPointF& view) const;
+  /// The grid points clicked so far for the piece being drawn.
+  const std::vector<std::array<int, 2>>& draft() const { return draft_; }
+
+ signals:
+  /// The garment was edited (a piece drawn or moved, a seam or pin added).
+  void edited();
+  void selection_changed(int piece);
+  void message(const QString& text);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  int piece_at(const Vec2& cm) const;
+  // The outline vertex nearest the cursor within a few pixels: (piece, vertex).
+  std::optional<std::pair<int, int>> vertex_at(const QPointF& view) const;
+  void finish_draft();
+  void sew_click(const QPointF& view);
+
+  Garment* garment_;
+  PatternTool tool_ = PatternTool::kSelect;
+  double grid_cm_ = 2.0;
+  double scale_ = 4.0;  // px per cm
+  QPointF origin_;      // where (0, 0) cm is in the widget
+  bool fitted_ = false;
+  int selected_ = -1;
+  std::vector<std::array<int, 2>> draft_;
+  QPointF hover_;
+  // A drag: moving a piece (by whole grid cells), or panning the board.
+  std::optional<Vec2> drag_from_cm_;
+  std::optional<QPointF> pan_from_;
+  Vec2 moved_cm_ = Vec2::Zero();
+  // The seam being picked: the first side once both its ends are picked.
+  std::optional<std::pair<int, int>> sew_start_;  // piece, vertex
+  std::optional<SeamSide> sew_first_;
+  std::string pin_landmark_ = "waist_front";
+};
+
+}  // namespace toile::studio

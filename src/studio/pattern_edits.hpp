@@ -1,0 +1,39 @@
+#pragma once
+// Edits of a garment's pieces in the pattern workspace, GUI-free: move,
+// mirror and duplicate a piece, reverse a seam, and the seam list's text
+// with its length check. Edits keep seams, edges and constraint points
+// pointing at the same outline stretches.
+
+#include <string>
+
+#include "toile/pattern/garment.hpp"
+
+namespace toile::studio {
+
+/// Moves piece `index` by `delta_cm` (its outline, pins with it).
+void move_piece(Garment& garment, int index, const Vec2& delta_cm);
+
+/// Mirrors piece `index` left to right about its bounding box's centre. The
+/// outline is reversed to stay counter-clockwise, so its edges, the seams
+/// on it (their direction flipped) and its pins are renumbered to match.
+void mirror_piece(Garment& garment, int index);
+
+/// Appends a copy of piece `index` named "<name>_copy" (numbered when
+/// taken), placed to its right; seams are not copied. Returns its index.
+int duplicate_piece(Garment& garment, int index);
+
+/// Removes piece `index` with its seams and pins.
+void remove_piece(Garment& garment, int index);
+
+/// The name "<base>_N" with the smallest N ≥ 1 no piece has.
+std::string unused_piece_name(const Garment& garment, const std::string& base);
+
+/// `name` as the pattern files take a piece name (one token, no '#', not
+/// a number): spaces and '#' become '_', a number gets a "piece_" prefix.
+std::string piece_name(const std::string& name);
+
+/// Seams whose sides differ by more than this (cm) are flagged: the
+/// drape's own check (validate_garment's default tolerance).
+inline constexpr double kSeamMismatchCm = 1.0;
+
+}  // namespace toile::studio

@@ -1,0 +1,253 @@
+// The 3D fitting workspace under QTest on a real X server (xvfb-run, the
+// xcb platform: QOpenGLWidget needs GL): the sample dress is simulated to
+// rest on the avatar in the view while a 15 ms timer counts how long the
+// event loop went without it (the GUI stayed responsive); the view's
+// picture shows the garment on the body; the view buttons and the mouse
+// move the camera; Pause holds the run and Stop ends it; the exports write
+// their files.
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QtTest/QtTest>
+#include <opencv2/imgproc.hpp>
+
+#include "studio/fitting_view.hpp"
+#include "studio/fitting_workspace.hpp"
+#include "studio/image_convert.hpp"
+#include "studio/main_window.hpp"
+#include "test_util.hpp"
+
+namespace fs = std::filesystem;
+using namespace toile;
+using namespace toile::studio;
+
+namespace {
+
+// Pixels of `image` within an HSV box (OpenCV's ranges: hue 0..180).
+int pixels_in(const QImage& image, const cv::Scalar& lo, const cv::Scalar& hi) {
+  const QImage rgb = image.convertToFormat(QImage::Format_RGB888);
+  const cv::Mat view(rgb.height(), rgb.width(), CV_8UC3, const_cast<uchar*>(rgb.constBits()),
+                     static_cast<std::size_t>(rgb.bytesPerLine()));
+  cv::Mat hsv, mask;
+  cv::cvtColor(view, hsv, cv::COLOR_RGB2HSV);
+  cv::inRange(hsv, lo, hi, mask);
+  return cv::countNonZero(mask);
+}
+
+// The garment's shaded teal (hue about 190°, saturated), which neither the
+// skin, the backdrop nor the dark theme has.
+int garment_pixels(const QImage& image) {
+  return pixels_in(image, cv::Scalar(85, 90, 40), cv::Scalar(105, 255, 255));
+}
+
+// Skin: warm, lightly saturated, light.
+int body_pixels(const QImage& image) {
+  return pixels_in(image, cv::Scalar(0, 15, 120), cv::Scalar(25, 110, 255));
+}
+
+}  // namespace
+
+class StudioFittingTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<test::TempDir> tmp_;
+  std::unique_ptr<MainWindow> window_;
+
+  FittingWorkspace* fitting() { return window_->fitting(); }
+  FittingView* view() { return fitting()->view(); }
+
+  // Waits for the workspace to show a garment (arranged or draped).
+  void wait_shown(bool draped, int timeout_ms) {
+    QSignalSpy shown(fitting(), &FittingWorkspace::shown);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        std::any_of(shown.begin(), shown.end(),
+                    [draped](const QList<QVariant>& a) { return a.at(0).toBool() == draped; }),
+        timeout_ms);
+    QCoreApplication::processEvents();
+  }
+
+ private slots:
+  void init() {
+    QStandardPaths::setTestModeEnabled(true);
+    tmp_ = std::make_unique<test::TempDir>();
+    StudioOptions o;
+    o.library_dir = tmp_->path() / "library";
+    o.recovery_dir = tmp_->path() / "recovery";
+    o.offer_recovery = false;
+    o.modal_errors = false;
+    window_ = std::make_unique<MainWindow>(o);
+    window_->resize(1280, 800);
+    window_->set_workspace(Workspace::kFitting);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QSignalSpy shown(fitting(), &FittingWorkspace::shown);
+    fitting()->set_avatar("women-38");
+    QVERIFY(shown.wait(120000));  // the avatar made and the dress arranged
+    QCOMPARE(shown.at(0).at(0).toBool(), false);
+  }
+  void cleanup() {
+    window_.reset();
+    tmp_.reset();
+  }
+
+  void simulate_to_rest_live_and_responsive() {
+    QVERIFY(fitting()->body().has_value());
+    // The arranged pieces stand around the body, not on it yet.
+    QVERIFY(view()->has_garment());
+    const int frames_before = view()->frames_painted();
+
+    // The event loop's pulse: the largest gap between ticks of a 15 ms timer.
+    QTimer pulse;
+    pulse.setInterval(15);
+    auto last = std::chrono::steady_clock::now();
+    double max_gap_ms = 0.0;
+    int ticks = 0;
+    connect(&pulse, &QTimer::timeout, [&] {
+      const auto now = std::chrono::steady_clock::now();
+      max_gap_ms =
+          std::max(max_gap_ms, std::chrono::duration<double, std::milli>(now - last).count());
+      last = now;
+      ++ticks;
+    });
+    QSignalSpy shown(fitting(), &FittingWorkspace::shown);
+    QSignalSpy status(fitting(), &FittingWorkspace::status);
+    last = std::chrono::steady_clock::now();
+    pulse.start();
+    const auto t0 = std::chrono::steady_clock::now();
+    fitting()->simulate();
+    QVERIFY(fitting()->runner()->running());
+    QVERIFY(shown.wait(300000));
+    pulse.stop();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    QCOMPARE(shown.at(0).at(0).toBool(), true);
+
+    const auto& result = fitting()->result();
+    QVERIFY(result.has_value());
+    QVERIFY(result->report.sewn);
+    QVERIFY(result->report.at_rest);
+    QVERIFY(!result->report.cancelled);
+    // Live: the view painted frames during the run, and the status bar
+    // carried the seam gap while sewing.
+    const int live_frames = view()->frames_painted() - frames_before;
+    QVERIFY2(live_frames >= 10, qPrintable(QString("%1 frames").arg(live_frames)));
+    bool saw_gap = false;
+    for (const QList<QVariant>& a : status)
+      saw_gap |= a.at(0).toString().contains("Sewing") && a.at(0).toString().contains("seam gap");
+    QVERIFY(saw_gap);
+    qInfo(
+        "draped in %.2f s (report %.2f s), %d live frames (%.1f fps), largest timer gap %.1f ms, "
+        "longest paint %.1f ms (with an upload %.1f ms)",
+        seconds, result->report.seconds_total, live_frames, live_frames / seconds, max_gap_ms,
+        view()->longest_paint_ms(), view()->longest_upload_ms());
+    // Responsive: the timer ticked throughout, never 100 ms apart.
+    QVERIFY2(max_gap_ms < 100.0, qPrintable(QString("largest gap %1 ms").arg(max_gap_ms)));
+    QVERIFY(ticks > seconds * 1000 / 15 / 3);
+
+    // The picture: the garment on the body.
+    for (const render::View v : render::all_views) {
+      view()->set_view(v);
+      const QImage shot = view()->snapshot();
+      QVERIFY(!shot.isNull());
+      const int garment = garment_pixels(shot), body = body_pixels(shot);
+      const double area = static_cast<double>(shot.width()) * shot.height();
+      QVERIFY2(garment > 0.015 * area, qPrintable(QString("%1 garment pixels").arg(garment)));
+      QVERIFY2(body > 0.005 * area, qPrintable(QString("%1 body pixels").arg(body)));
+    }
+    // The garment is on the body: in the front view, its pixels lie across
+    // the body's middle (the torso), between the shoulders and the knees.
+    view()->set_view(render::View::front);
+    const QImage front = view()->snapshot();
+    const int h = front.height(), w = front.width();
+    QVERIFY(garment_pixels(front.copy(w / 3, h * 3 / 10, w / 3, h / 5)) > 0.5 * (w / 3) * (h / 5));
+    const QImage whole = window_->grab().toImage();
+    QVERIFY(whole.save(QString::fromStdString((tmp_->path() / "window.png").string())));
+  }
+
+  void fit_map_colours_the_garment_and_shows_the_legend() {
+    fitting()->simulate();
+    wait_shown(true, 300000);
+    view()->set_view(render::View::front);
+    const int teal = garment_pixels(view()->snapshot());
+    fitting()->set_fit_map(true);
+    const QImage map = view()->snapshot();
+    // The garment turns white-to-red/blue: hardly any teal left.
+    QVERIFY2(garment_pixels(map) < teal / 10,
+             qPrintable(QString("%1 vs %2").arg(garment_pixels(map)).arg(teal)));
+    fitting()->set_fit_map(false);
+    QVERIFY(garment_pixels(view()->snapshot()) > teal * 9 / 10);
+  }
+
+  void views_and_mouse_move_the_camera() {
+    view()->set_view(render::View::front);
+    QCOMPARE(view()->azimuth(), 0.0);
+    view()->set_view(render::View::left);
+    QCOMPARE(view()->azimuth(), 90.0);
+    const QImage left = view()->snapshot();
+    // A drag orbits; the picture changes.
+    const QPoint c = view()->rect().center();
+    QTest::mousePress(view(), Qt::LeftButton, {}, c);
+    QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(100, 0)),
+                     view()->mapToGlobal(QPointF(c + QPoint(100, 0))), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(view(), &move);
+    QTest::mouseRelease(view(), Qt::LeftButton, {}, c + QPoint(100, 0));
+    QVERIFY(std::abs(view()->azimuth() - 90.0) > 10.0);
+    QVERIFY(view()->snapshot() != left);
+    // The wheel zooms in.
+    QWheelEvent wheel(QPointF(c), view()->mapToGlobal(QPointF(c)), {}, QPoint(0, 240), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(view(), &wheel);
+    QVERIFY(view()->zoom() < 0.9);
+  }
+
+  void pause_holds_and_stop_ends_the_run() {
+    fitting()->simulate();
+    QTRY_VERIFY_WITH_TIMEOUT(fitting()->runner()->running(), 5000);
+    QTest::qWait(300);
+    fitting()->set_paused(true);
+    QTest::qWait(200);  // the step in flight ends and hands over its frame
+    fitting()->runner()->take_frame();
+    QTest::qWait(400);
+    // Paused: no new step comes, and the run is still there to resume.
+    QVERIFY(!fitting()->runner()->take_frame().has_value());
+    QVERIFY(fitting()->runner()->running());
+    const int painted = view()->frames_painted();
+    fitting()->set_paused(false);
+    QTRY_VERIFY_WITH_TIMEOUT(view()->frames_painted() > painted + 2, 30000);
+    QSignalSpy shown(fitting(), &FittingWorkspace::shown);
+    fitting()->stop();
+    QVERIFY(shown.wait(30000));
+    QVERIFY(fitting()->result()->report.cancelled);
+    QVERIFY(!fitting()->runner()->running());
+  }
+
+  void exports_write_gltf_obj_and_views() {
+    // Before a simulation there is nothing to export: an error, no file.
+    QSignalSpy errors(fitting(), &FittingWorkspace::error);
+    fitting()->export_glb(tmp_->path() / "early.glb");
+    QCOMPARE(errors.size(), 1);
+    QVERIFY(!fs::exists(tmp_->path() / "early.glb"));
+    fitting()->simulate();
+    wait_shown(true, 300000);
+    fitting()->export_glb(tmp_->path() / "dressed.glb");
+    fitting()->export_obj(tmp_->path() / "dressed.obj");
+    fitting()->export_views(tmp_->path() / "views");
+    QCOMPARE(errors.size(), 1);
+    QVERIFY(fs::file_size(tmp_->path() / "dressed.glb") > 100000);
+    QVERIFY(fs::file_size(tmp_->path() / "dressed.obj") > 100000);
+    for (const render::View v : render::all_views) {
+      const fs::path png = tmp_->path() / "views" / (std::string(render::view_name(v)) + ".png");
+      QVERIFY2(fs::exists(png), png.c_str());
+      QVERIFY(garment_pixels(QImage(QString::fromStdString(png.string()))) > 1000);
+    }
+  }
+};
+
+QTEST_MAIN(StudioFittingTest)
+#include "studio_fitting_test.moc"
