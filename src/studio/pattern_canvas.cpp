@@ -77,6 +77,11 @@ void PatternCanvas::select(int piece) {
 }
 
 void PatternCanvas::fit() {
+  fitted_ = false;  // done at the next paint, when the board has its size
+  update();
+}
+
+void PatternCanvas::fit_now() {
   Eigen::AlignedBox2d box;
   for (const Piece& p : garment_->pieces)
     for (const Vec2& v : p.outline) box.extend(v);
@@ -87,7 +92,6 @@ void PatternCanvas::fit() {
   const Vec2 c = box.center();
   origin_ = QPointF(width() / 2.0 - c.x() * scale_, height() / 2.0 + c.y() * scale_);
   fitted_ = true;
-  update();
 }
 
 QPointF PatternCanvas::to_view(const Vec2& cm) const {
@@ -125,13 +129,10 @@ std::optional<std::pair<int, int>> PatternCanvas::vertex_at(const QPointF& view)
   return best;
 }
 
-void PatternCanvas::resizeEvent(QResizeEvent*) {
-  if (!fitted_) fit();
-}
-
 // ---- painting ----------------------------------------------------------------
 
 void PatternCanvas::paintEvent(QPaintEvent*) {
+  if (!fitted_) fit_now();
   QPainter p(this);
   p.fillRect(rect(), QColor(32, 32, 34));
   p.setRenderHint(QPainter::Antialiasing);
@@ -217,12 +218,12 @@ void PatternCanvas::paintEvent(QPaintEvent*) {
     const Vec2 b_end = s.same_direction ? b.back() : b.front();
     p.drawLine(to_view(a.front()), to_view(b_start));
     p.drawLine(to_view(a.back()), to_view(b_end));
-    const QPointF mid = to_view(a[a.size() / 2]);
-    p.setPen(c);
-    p.drawText(mid + QPointF(6, -6), bad ? QString("⚠ %1 ≠ %2 cm")
-                                               .arg(check.length_a_cm, 0, 'f', 1)
-                                               .arg(check.length_b_cm, 0, 'f', 1)
-                                         : QString::fromStdString(s.name));
+    if (bad) {
+      p.setPen(c);
+      p.drawText(to_view(a[a.size() / 2]) + QPointF(6, -6), QString("⚠ %1 ≠ %2 cm")
+                                                                .arg(check.length_a_cm, 0, 'f', 1)
+                                                                .arg(check.length_b_cm, 0, 'f', 1));
+    }
   }
 
   // Pins.

@@ -34,7 +34,7 @@ class PatternCanvas : public QWidget {
   void set_pin_landmark(const std::string& landmark) { pin_landmark_ = landmark; }
   int selected() const { return selected_; }
   void select(int piece);
-  /// Frames every piece (or the empty board).
+  /// Frames every piece (or the empty board), at the next paint.
   void fit();
 
   /// Where a pattern point (cm) is in the widget, and back.
@@ -56,9 +56,9 @@ class PatternCanvas : public QWidget {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
-  void resizeEvent(QResizeEvent* event) override;
 
  private:
+  void fit_now();
   int piece_at(const Vec2& cm) const;
   // The outline vertex nearest the cursor within a few pixels: (piece, vertex).
   std::optional<std::pair<int, int>> vertex_at(const QPointF& view) const;

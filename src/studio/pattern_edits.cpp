@@ -80,6 +80,24 @@ int duplicate_piece(Garment& garment, int index) {
   return static_cast<int>(garment.pieces.size()) - 1;
 }
 
+void lay_out_pieces(Garment& garment, double gap_cm) {
+  std::vector<Eigen::AlignedBox2d> boxes;
+  bool overlap = false;
+  for (const Piece& p : garment.pieces) {
+    Eigen::AlignedBox2d box;
+    for (const Vec2& v : p.outline) box.extend(v);
+    for (const Eigen::AlignedBox2d& b : boxes) overlap |= b.intersects(box);
+    boxes.push_back(box);
+  }
+  if (!overlap) return;
+  double x = 0.0;
+  for (std::size_t i = 0; i < garment.pieces.size(); ++i) {
+    if (garment.pieces[i].translation_cm) continue;
+    move_piece(garment, static_cast<int>(i), Vec2(x - boxes[i].min().x(), -boxes[i].min().y()));
+    x += boxes[i].sizes().x() + gap_cm;
+  }
+}
+
 void remove_piece(Garment& garment, int index) {
   const std::string name = garment.pieces.at(static_cast<std::size_t>(index)).name;
   garment.pieces.erase(garment.pieces.begin() + index);

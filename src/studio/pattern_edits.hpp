@@ -22,6 +22,12 @@ void mirror_piece(Garment& garment, int index);
 /// taken), placed to its right; seams are not copied. Returns its index.
 int duplicate_piece(Garment& garment, int index);
 
+/// Lays pieces that overlap on the board out side by side, left to right,
+/// `gap_cm` apart (a sample's front and back are drafted on one spot).
+/// Pieces with a 3D placement of their own (GarmentCode's) are left alone,
+/// as it is relative to their outline.
+void lay_out_pieces(Garment& garment, double gap_cm = 8.0);
+
 /// Removes piece `index` with its seams and pins.
 void remove_piece(Garment& garment, int index);
 

@@ -227,6 +227,8 @@ void PatternWorkspace::build_ui() {
   auto* sl = new QVBoxLayout(seams_group);
   seams_ = new QListWidget;
   seams_->setMinimumHeight(120);
+  seams_->setWordWrap(true);
+  seams_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   sl->addWidget(seams_);
   auto* seam_row = new QHBoxLayout;
   auto* reverse = new QPushButton(tr("Reverse"));
@@ -293,6 +295,7 @@ void PatternWorkspace::set_grid_cm(double spacing) {
 
 void PatternWorkspace::set_garment(Garment garment) {
   garment_ = std::move(garment);
+  lay_out_pieces(garment_);
   textures_.clear();
   canvas_->select(-1);
   refresh_lists();
@@ -312,22 +315,22 @@ void PatternWorkspace::refresh_lists() {
   const int seam_row = seams_->currentRow();
   seams_->clear();
   for (const Seam& s : garment_.seams) {
-    QString text = QString("%1: %2 → %3")
-                       .arg(QString::fromStdString(s.name), QString::fromStdString(s.a.piece),
-                            QString::fromStdString(s.b.piece));
+    QString text = QString("%1 → %2").arg(QString::fromStdString(s.a.piece),
+                                          QString::fromStdString(s.b.piece));
     try {
       const SeamCheck c = check_seam(garment_, s);
       const bool bad = c.mismatch_cm() > kSeamMismatchCm;
-      text += QString("\n   %1 / %2 cm%3%4")
+      text += QString("   %1 / %2 cm%3%4")
                   .arg(c.length_a_cm, 0, 'f', 1)
                   .arg(c.length_b_cm, 0, 'f', 1)
                   .arg(s.same_direction ? tr(" · same way") : QString())
                   .arg(bad ? tr("  ⚠ mismatch") : QString());
       auto* item = new QListWidgetItem(text);
+      item->setToolTip(QString::fromStdString(s.name));
       if (bad) item->setForeground(theme::kError);
       seams_->addItem(item);
     } catch (const InputError&) {
-      seams_->addItem(text + tr("\n   ⚠ invalid"));
+      seams_->addItem(text + tr("   ⚠ invalid"));
     }
   }
   seams_->setCurrentRow(std::min(seam_row, seams_->count() - 1));
