@@ -105,12 +105,16 @@ class StudioFittingTest : public QObject {
     QTimer pulse;
     pulse.setInterval(15);
     auto last = std::chrono::steady_clock::now();
-    double max_gap_ms = 0.0;
+    double max_gap_ms = 0.0, max_gap_at_s = 0.0;
     int ticks = 0;
+    const auto t0 = std::chrono::steady_clock::now();
     connect(&pulse, &QTimer::timeout, [&] {
       const auto now = std::chrono::steady_clock::now();
-      max_gap_ms =
-          std::max(max_gap_ms, std::chrono::duration<double, std::milli>(now - last).count());
+      const double gap = std::chrono::duration<double, std::milli>(now - last).count();
+      if (gap > max_gap_ms) {
+        max_gap_ms = gap;
+        max_gap_at_s = std::chrono::duration<double>(now - t0).count();
+      }
       last = now;
       ++ticks;
     });
@@ -118,7 +122,6 @@ class StudioFittingTest : public QObject {
     QSignalSpy status(fitting(), &FittingWorkspace::status);
     last = std::chrono::steady_clock::now();
     pulse.start();
-    const auto t0 = std::chrono::steady_clock::now();
     fitting()->simulate();
     QVERIFY(fitting()->runner()->running());
     QVERIFY(shown.wait(300000));
@@ -141,10 +144,11 @@ class StudioFittingTest : public QObject {
       saw_gap |= a.at(0).toString().contains("Sewing") && a.at(0).toString().contains("seam gap");
     QVERIFY(saw_gap);
     qInfo(
-        "draped in %.2f s (report %.2f s), %d live frames (%.1f fps), largest timer gap %.1f ms, "
+        "draped in %.2f s (report %.2f s), %d live frames (%.1f fps), largest timer gap %.1f ms at "
+        "%.2f s, "
         "longest paint %.1f ms (with an upload %.1f ms)",
         seconds, result->report.seconds_total, live_frames, live_frames / seconds, max_gap_ms,
-        view()->longest_paint_ms(), view()->longest_upload_ms());
+        max_gap_at_s, view()->longest_paint_ms(), view()->longest_upload_ms());
     // Responsive: the timer ticked throughout, never 100 ms apart.
     QVERIFY2(max_gap_ms < 100.0, qPrintable(QString("largest gap %1 ms").arg(max_gap_ms)));
     QVERIFY(ticks > seconds * 1000 / 15 / 3);
@@ -159,12 +163,16 @@ class StudioFittingTest : public QObject {
       QVERIFY2(garment > 0.015 * area, qPrintable(QString("%1 garment pixels").arg(garment)));
       QVERIFY2(body > 0.005 * area, qPrintable(QString("%1 body pixels").arg(body)));
     }
-    // The garment is on the body: in the front view, its pixels lie across
-    // the body's middle (the torso), between the shoulders and the knees.
+    // The garment is on the body: in the front view its pixels cover the
+    // middle of the torso (bust to hips: 30–50% of the height, the middle
+    // 6% of the width, where the body stands).
     view()->set_view(render::View::front);
     const QImage front = view()->snapshot();
     const int h = front.height(), w = front.width();
-    QVERIFY(garment_pixels(front.copy(w / 3, h * 3 / 10, w / 3, h / 5)) > 0.5 * (w / 3) * (h / 5));
+    const QRect torso(w * 47 / 100, h * 3 / 10, w * 6 / 100, h / 5);
+    const int covered = garment_pixels(front.copy(torso));
+    QVERIFY2(covered > torso.width() * torso.height() / 2,
+             qPrintable(QString("%1 of %2").arg(covered).arg(torso.width() * torso.height())));
     const QImage whole = window_->grab().toImage();
     QVERIFY(whole.save(QString::fromStdString((tmp_->path() / "window.png").string())));
   }
