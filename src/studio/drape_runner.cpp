@@ -3,6 +3,8 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "studio/low_priority.hpp"
+#include "toile/drape/drape_output.hpp"
+#include "toile/drape/fit_map.hpp"
 #include "toile/mesh/triangle_mesh.hpp"
 
 #include "toile/error.hpp"
@@ -34,7 +36,11 @@ void DrapeRunner::start(Garment garment, DrapeBody body, DrapeSettings settings)
       [garment = std::move(garment), body = std::move(body), settings = std::move(settings)] {
         DrapeOutcome out;
         try {
-          run_at_low_priority([&] { out.result = drape(garment, body, settings); });
+          run_at_low_priority([&] {
+            out.result = drape(garment, body, settings);
+            out.garment = garment_mesh(out.result->cloth, &out.particle_of_vertex);
+            out.strain = particle_strain(out.result->cloth);
+          });
         } catch (const std::exception& e) {
           // InputError for a garment that cannot be sewn; anything else is
           // shown the same way rather than taking the app down.

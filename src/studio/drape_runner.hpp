@@ -26,6 +26,7 @@
 #include <QThreadPool>
 
 #include "toile/drape/drape.hpp"
+#include "toile/mesh/mesh_io.hpp"
 
 namespace toile::studio {
 
@@ -40,9 +41,15 @@ struct DrapeFrame {
   std::vector<std::array<int, 3>> triangles;
 };
 
-/// What a run ended with: the result, or the error that stopped it.
+/// What a run ended with: the result, or the error that stopped it. With
+/// a result, also what the view shows of it, made on the worker thread so
+/// the GUI only uploads it: the garment's mesh (garment_mesh), each
+/// vertex's particle and each particle's strain (for the fit map).
 struct DrapeOutcome {
   std::optional<DrapeResult> result;
+  NamedMesh garment;
+  std::vector<int> particle_of_vertex;
+  std::vector<double> strain;
   QString error;
 };
 

@@ -470,6 +470,9 @@ void FittingWorkspace::on_finished(const DrapeOutcome& outcome) {
     return;
   }
   result_ = outcome.result;
+  result_mesh_ = outcome.garment;
+  particle_of_vertex_ = outcome.particle_of_vertex;
+  strain_ = outcome.strain;
   const DrapeReport& r = result_->report;
   const bool draped = running_stage_ == DrapeStage::kDraped;
   if (draped) {
@@ -501,15 +504,13 @@ void FittingWorkspace::on_finished(const DrapeOutcome& outcome) {
 
 void FittingWorkspace::show_result() {
   if (!result_) return;
-  std::vector<int> particle_of_vertex;
-  NamedMesh named = garment_mesh(result_->cloth, &particle_of_vertex);
+  const NamedMesh& named = result_mesh_;
   render::SceneMesh g = scene_mesh(named);
   const bool fit_map = fit_map_ && running_stage_ == DrapeStage::kDraped;
   if (fit_map) {
     g.base_color = Eigen::Vector3f::Ones();
-    const std::vector<double> strain = particle_strain(result_->cloth);
-    for (const int p : particle_of_vertex) {
-      const Eigen::Vector3f c = fit_map_colour(strain[static_cast<std::size_t>(p)], kFitMapScale);
+    for (const int p : particle_of_vertex_) {
+      const Eigen::Vector3f c = fit_map_colour(strain_[static_cast<std::size_t>(p)], kFitMapScale);
       g.colors.insert(g.colors.end(), {c.x(), c.y(), c.z()});
     }
   } else if (texture_ && !texture_->bgr.empty() && texture_->width_cm > 0 &&

@@ -117,6 +117,9 @@ class FittingWorkspace : public QWidget {
   std::optional<GarmentTexture> texture_;
   std::string fabric_ = "cotton_shirting";
   std::optional<DrapeResult> result_;
+  NamedMesh result_mesh_;  // the result's garment, its particles and their strain
+  std::vector<int> particle_of_vertex_;
+  std::vector<double> strain_;
   DrapeStage running_stage_ = DrapeStage::kArranged;
   bool simulate_pending_ = false, fit_map_ = false;
 };

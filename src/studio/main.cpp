@@ -105,6 +105,8 @@ int main(int argc, char** argv) {
   if (!drape.empty()) {
     toile::studio::FittingWorkspace* fitting = window.fitting();
     window.set_workspace(toile::studio::Workspace::kFitting);
+    // First, so that an error opening the garment ends the screenshot run.
+    if (!screenshot.empty()) window.screenshot_fitting_when_shown(screenshot, simulate);
     fitting->open_garment(drape);
     if (simulate) fitting->simulate();
     if (body.empty()) {
@@ -112,7 +114,6 @@ int main(int argc, char** argv) {
     } else {
       fitting->load_body_file(body);
     }
-    if (!screenshot.empty()) window.screenshot_fitting_when_shown(screenshot, simulate);
     window.show();
     return app.exec();
   }
