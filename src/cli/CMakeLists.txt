@@ -1,6 +1,6 @@
 # The `toile` command: its subcommands as a library (the fuzz targets parse
 # their options too, tests/fuzz), and main().
-add_library(toile_cli STATIC map_command.cpp demo_command.cpp pattern_command.cpp drape_command.cpp
+add_library(toile_cli STATIC arguments.cpp map_command.cpp demo_command.cpp pattern_command.cpp drape_command.cpp
             catalog_command.cpp catalog_refs.cpp)
 target_include_directories(toile_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(toile_cli

@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -22,6 +23,12 @@ struct UsageError : std::runtime_error {
 };
 
 using Runner = std::function<int()>;
+
+/// Throws UsageError for an empty argument: none of the commands takes
+/// one, and CLI11 2.3 loops forever on two empty arguments before a short
+/// option cluster (`toile map "" "" -mesh`; found by fuzzing). main() and
+/// the fuzz target check before parsing.
+void refuse_empty_arguments(const std::vector<std::string>& args);
 
 Runner add_map_command(CLI::App& app);
 Runner add_demo_command(CLI::App& app);

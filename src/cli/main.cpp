@@ -5,6 +5,7 @@
 #include <map>
 #include <new>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "toile/error.hpp"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   add(toile::cli::add_catalog_command);
 
   try {
+    toile::cli::refuse_empty_arguments(std::vector<std::string>(argv + 1, argv + argc));
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -33,6 +35,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "toile: %s\n", e.what());
+    return 2;
+  } catch (const toile::cli::UsageError& e) {
     std::fprintf(stderr, "toile: %s\n", e.what());
     return 2;
   }

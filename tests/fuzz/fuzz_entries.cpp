@@ -103,10 +103,12 @@ std::string cli_args(Bytes data) {
   }
   CLI::App app{"toile", "toile"};
   app.require_subcommand(1);
-  (void)cli::add_map_command(app);
-  (void)cli::add_drape_command(app);
+  // The runners own the options the parse writes into: kept until the end.
+  const cli::Runner map = cli::add_map_command(app);
+  const cli::Runner drape = cli::add_drape_command(app);
   std::vector<std::string> reversed(words.rbegin(), words.rend());  // CLI11 parses from the back
   try {
+    cli::refuse_empty_arguments(words);  // as main() does
     app.parse(reversed);
   } catch (const CLI::Error& e) {
     return e.what();

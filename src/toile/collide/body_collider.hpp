@@ -132,10 +132,13 @@ class BodyCollider final : public Collider {
   struct Tally;
 
   static FloatBox outward(const Eigen::AlignedBox3d& box);
-  // Branch-free (& rather than &&): the outcome is hard to predict.
+  // Branch-free (& on ints rather than && on bools): the outcome is hard
+  // to predict.
   static bool overlap(const FloatBox& t, const FloatBox& box) {
-    return (t.lo[0] <= box.hi[0]) & (t.hi[0] >= box.lo[0]) & (t.lo[1] <= box.hi[1]) &
-           (t.hi[1] >= box.lo[1]) & (t.lo[2] <= box.hi[2]) & (t.hi[2] >= box.lo[2]);
+    const auto test = [](bool b) { return static_cast<int>(b); };
+    return (test(t.lo[0] <= box.hi[0]) & test(t.hi[0] >= box.lo[0]) & test(t.lo[1] <= box.hi[1]) &
+            test(t.hi[1] >= box.lo[1]) & test(t.lo[2] <= box.hi[2]) & test(t.hi[2] >= box.lo[2])) !=
+           0;
   }
   static TriangleMesh morton_ordered(const TriangleMesh& body);
   template <class Visit>

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -23,6 +24,10 @@
 
 namespace toile {
 namespace {
+
+// Larger than any body in any unit: 10⁹ mm is 1,000 km.
+constexpr double kMaxCoordinate = 1e9;
+
 
 /// Every triangle of the file in the file's world space (node transforms
 /// applied), before welding: the meshes' vertices side by side.
@@ -59,6 +64,16 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& pa
       if (!placed.allFinite()) {
         throw InputError(file.string() + ": vertex " + std::to_string(v) + " of mesh '" +
                          mesh.mName.C_Str() + "' is not finite");
+      }
+      // No body is a thousand kilometres across in any unit (mm included):
+      // such a coordinate is a corrupt file, and the welding grid could not
+      // index it.
+      if (placed.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+        char distance[32];
+        std::snprintf(distance, sizeof distance, "%.3g", placed.norm());
+        throw InputError(file.string() + ": vertex " + std::to_string(v) + " of mesh '" +
+                         mesh.mName.C_Str() + "' lies " + distance +
+                         " units from the origin, beyond any body's size");
       }
       soup.positions.push_back(placed);
     }

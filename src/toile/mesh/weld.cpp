@@ -1,5 +1,6 @@
 #include "toile/mesh/weld.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -33,10 +34,15 @@ Welding weld_by_position(std::span<const Eigen::Vector3d> positions, double tole
   // A zero tolerance (every position at one place) still needs a cell size;
   // the distance test below then asks for exact equality.
   const double cell_size = tolerance > 0.0 ? tolerance : 1.0;
+  // Clamped so that a far-out point (1e34 at a 1e-9 tolerance) still has a
+  // cell rather than an out-of-range conversion; such points share the edge
+  // cells, where the distance test below still tells them apart.
+  const auto index = [&](double v) {
+    constexpr double kLimit = 4e18;  // within int64
+    return static_cast<std::int64_t>(std::clamp(std::floor(v / cell_size), -kLimit, kLimit));
+  };
   const auto cell_of = [&](const Eigen::Vector3d& p) {
-    return Cell{static_cast<std::int64_t>(std::floor(p.x() / cell_size)),
-                static_cast<std::int64_t>(std::floor(p.y() / cell_size)),
-                static_cast<std::int64_t>(std::floor(p.z() / cell_size))};
+    return Cell{index(p.x()), index(p.y()), index(p.z())};
   };
   std::unordered_map<Cell, std::vector<int>, CellHash> grid;  // cell → welded vertices
   grid.reserve(positions.size());
