@@ -174,5 +174,23 @@ TEST(SaveFaults, AFullDiskGivesAnErrorAndKeepsThePreviousFile) {
   }
 }
 
+// A target that cannot be written (its folder is a file; permissions would
+// not stop root, as CI runs): OutputError naming it, nothing left behind.
+TEST(SaveFaults, AnUnwritableTargetGivesAnErrorNamingIt) {
+  for (const SaveKind& kind : save_kinds()) {
+    SCOPED_TRACE(kind.name);
+    const test::TempDir dir;
+    std::ofstream(dir / "not-a-folder") << "a file";
+    const fs::path target = dir / "not-a-folder" / kind.file;
+    try {
+      kind.save(0, target);
+      ADD_FAILURE() << "saved into a file";
+    } catch (const OutputError& e) {
+      EXPECT_NE(std::string(e.what()).find(target.string()), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(slurp(dir / "not-a-folder"), "a file");
+  }
+}
+
 }  // namespace
 }  // namespace toile
