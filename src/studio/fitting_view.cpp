@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -16,6 +17,62 @@
 #include "toile/error.hpp"
 
 namespace toile::studio {
+namespace {
+
+// The mesh with its vertices clustered on a grid of `cell` (m): one vertex
+// per occupied cell at the mean of its vertices, triangles that collapse
+// dropped (Rossignac & Borrel 1993, "Multi-resolution 3D approximations
+// for rendering complex scenes").
+render::SceneMesh clustered(const render::SceneMesh& mesh, float cell) {
+  render::SceneMesh out = mesh;
+  out.positions.clear();
+  out.normals.clear();
+  out.indices.clear();
+  out.uvs.clear();
+  out.colors.clear();
+  std::map<std::array<int, 3>, std::uint32_t> cluster_of;
+  std::vector<std::uint32_t> remap(mesh.positions.size() / 3);
+  std::vector<float> count;
+  for (std::size_t v = 0; v < remap.size(); ++v) {
+    std::array<int, 3> key{};
+    for (int k = 0; k < 3; ++k)
+      key[static_cast<std::size_t>(k)] =
+          static_cast<int>(std::floor(mesh.positions[3 * v + k] / cell));
+    const auto [it, added] = cluster_of.try_emplace(key, static_cast<std::uint32_t>(count.size()));
+    if (added) {
+      count.push_back(0.0f);
+      out.positions.insert(out.positions.end(), 3, 0.0f);
+      out.normals.insert(out.normals.end(), 3, 0.0f);
+    }
+    remap[v] = it->second;
+    count[it->second] += 1.0f;
+    for (int k = 0; k < 3; ++k) {
+      out.positions[3 * it->second + k] += mesh.positions[3 * v + k];
+      out.normals[3 * it->second + k] += mesh.normals[3 * v + k];
+    }
+  }
+  for (std::size_t c = 0; c < count.size(); ++c) {
+    const Eigen::Vector3f n =
+        Eigen::Vector3f(out.normals[3 * c], out.normals[3 * c + 1], out.normals[3 * c + 2])
+            .normalized();
+    for (int k = 0; k < 3; ++k) {
+      out.positions[3 * c + k] /= count[c];
+      out.normals[3 * c + k] = std::isfinite(n[k]) ? n[k] : (k == 1 ? 1.0f : 0.0f);
+    }
+  }
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const std::uint32_t a = remap[mesh.indices[t]], b = remap[mesh.indices[t + 1]],
+                        c = remap[mesh.indices[t + 2]];
+    if (a != b && b != c && a != c) out.indices.insert(out.indices.end(), {a, b, c});
+  }
+  return out;
+}
+
+// The live body's grid: coarse enough to cut the triangles to about a
+// fifth, fine enough that the body keeps its shape under the cloth.
+constexpr float kLiveBodyCellM = 0.02f;
+
+}  // namespace
 
 // The strain at which the fit map's colours saturate: the CLI's (drape --fit-map).
 constexpr double kFitMapScale = 0.10;
@@ -87,10 +144,12 @@ void FittingView::release_gl() {
 }
 
 void FittingView::set_body(render::SceneMesh body) {
+  body_ = std::move(body);
+  live_body_ = clustered(body_, kLiveBodyCellM);
   if (scene_.meshes.empty()) {
-    scene_.meshes.push_back(std::move(body));
+    scene_.meshes.push_back(live_ ? live_body_ : body_);
   } else {
-    scene_.meshes[0] = std::move(body);
+    scene_.meshes[0] = live_ ? live_body_ : body_;
   }
   frame_box_.setEmpty();
   const std::vector<float>& p = scene_.meshes[0].positions;
@@ -172,7 +231,12 @@ void FittingView::set_zoom(double zoom) {
 }
 
 void FittingView::set_live(bool live) {
+  if (live == live_) return;
   live_ = live;
+  if (!scene_.meshes.empty()) {
+    scene_.meshes[0] = live ? live_body_ : body_;
+    scene_dirty_ = true;
+  }
   update();
 }
 

@@ -53,8 +53,10 @@ class FittingView : public QOpenGLWidget {
   double zoom() const { return zoom_; }
 
   /// While a simulation runs, frames are drawn at half the resolution and
-  /// scaled up: a quarter of the pixels, so that a software renderer keeps
-  /// up and the GUI thread stays free for the user. At rest, full.
+  /// scaled up, with a coarser body (its vertices clustered on a 2 cm grid):
+  /// a quarter of the pixels and a fraction of the triangles, so that a
+  /// software renderer keeps up and the GUI thread stays free for the user.
+  /// At rest, full.
   void set_live(bool live);
 
   /// Shows the fit map's legend (the garment's colours are the caller's).
@@ -86,6 +88,7 @@ class FittingView : public QOpenGLWidget {
   void release_gl();
 
   render::Scene scene_;
+  render::SceneMesh body_, live_body_;  // the body, and its coarse stand-in while live
   std::unique_ptr<render::SceneRenderer> renderer_;
   std::unique_ptr<QOpenGLFramebufferObject> live_fbo_;  // the half-resolution live frame
   bool live_ = false;

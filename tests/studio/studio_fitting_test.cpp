@@ -3,8 +3,8 @@
 // rest on the avatar in the view while a 15 ms timer counts how long the
 // event loop went without it (the GUI stayed responsive); the view's
 // picture shows the garment on the body; the view buttons and the mouse
-// move the camera; Pause holds the run and Stop ends it; the exports write
-// their files.
+// move the camera; a garment wears its fabric texture; Pause holds the run
+// and Stop ends it; the exports write their files.
 
 #include <algorithm>
 #include <chrono>
@@ -20,6 +20,7 @@
 #include "studio/image_convert.hpp"
 #include "studio/main_window.hpp"
 #include "test_util.hpp"
+#include "toile/pattern/sample_garments.hpp"
 
 namespace fs = std::filesystem;
 using namespace toile;
@@ -118,6 +119,18 @@ class StudioFittingTest : public QObject {
       last = now;
       ++ticks;
     });
+    // The window's composition (the GL view and the widgets) and swap, which
+    // paintGL's own time does not include.
+    std::chrono::steady_clock::time_point compose_start;
+    double longest_compose_ms = 0.0;
+    connect(view(), &QOpenGLWidget::aboutToCompose,
+            [&] { compose_start = std::chrono::steady_clock::now(); });
+    connect(view(), &QOpenGLWidget::frameSwapped, [&] {
+      longest_compose_ms =
+          std::max(longest_compose_ms, std::chrono::duration<double, std::milli>(
+                                           std::chrono::steady_clock::now() - compose_start)
+                                           .count());
+    });
     QSignalSpy shown(fitting(), &FittingWorkspace::shown);
     QSignalSpy status(fitting(), &FittingWorkspace::status);
     last = std::chrono::steady_clock::now();
@@ -146,9 +159,9 @@ class StudioFittingTest : public QObject {
     qInfo(
         "draped in %.2f s (report %.2f s), %d live frames (%.1f fps), largest timer gap %.1f ms at "
         "%.2f s, "
-        "longest paint %.1f ms (with an upload %.1f ms)",
+        "longest paint %.1f ms (with an upload %.1f ms), longest composition and swap %.1f ms",
         seconds, result->report.seconds_total, live_frames, live_frames / seconds, max_gap_ms,
-        max_gap_at_s, view()->longest_paint_ms(), view()->longest_upload_ms());
+        max_gap_at_s, view()->longest_paint_ms(), view()->longest_upload_ms(), longest_compose_ms);
     // Responsive: the timer ticked throughout, never 100 ms apart.
     QVERIFY2(max_gap_ms < 100.0, qPrintable(QString("largest gap %1 ms").arg(max_gap_ms)));
     QVERIFY(ticks > seconds * 1000 / 15 / 3);
@@ -189,6 +202,22 @@ class StudioFittingTest : public QObject {
              qPrintable(QString("%1 vs %2").arg(garment_pixels(map)).arg(teal)));
     fitting()->set_fit_map(false);
     QVERIFY(garment_pixels(view()->snapshot()) > teal * 9 / 10);
+  }
+
+  void the_garment_wears_its_fabric_texture() {
+    // A garment from the pattern workspace wearing a photo region's fabric:
+    // here a plain red, at any size.
+    QSignalSpy shown(fitting(), &FittingWorkspace::shown);
+    const GarmentTexture red{cv::Mat(1, 1, CV_8UC3, cv::Scalar(30, 30, 220)), 1.0, 1.0};
+    fitting()->set_garment(make_sample_garment("straight_skirt"), "skirt", red);
+    QVERIFY(shown.wait(60000));
+    QCoreApplication::processEvents();
+    view()->set_view(render::View::front);
+    const QImage shot = view()->snapshot();
+    const int reds = pixels_in(shot, cv::Scalar(0, 120, 60), cv::Scalar(8, 255, 255)) +
+                     pixels_in(shot, cv::Scalar(172, 120, 60), cv::Scalar(180, 255, 255));
+    QVERIFY2(reds > 5000, qPrintable(QString("%1 red pixels").arg(reds)));
+    QCOMPARE(garment_pixels(shot), 0);  // no untextured teal left
   }
 
   void views_and_mouse_move_the_camera() {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QtTest/QtTest>
@@ -219,8 +220,20 @@ class StudioPatternTest : public QObject {
     QVERIFY(std::abs(box.sizes().y() - 45.0) < 0.2);
     QVERIFY(box.min().isZero(1e-9));
     QVERIFY(outline_area(p.outline) > 0);  // counter-clockwise after the flip
-    // The photo's top (small y) is the pattern's top (large y).
     QVERIFY(std::abs(outline_area(p.outline) - 30.0 * 45.0) < 30.0);
+
+    // In the workspace the piece keeps its fabric, and Drape hands both on.
+    const GarmentTexture plaid{cv::Mat(8, 8, CV_8UC3, cv::Scalar(0, 0, 200)), 20.0, 20.0};
+    ws_->add_piece(p, plaid);
+    QVERIFY(ws_->texture_of("bodice").has_value());
+    QSignalSpy drape(ws_.get(), &PatternWorkspace::drape_requested);
+    for (QPushButton* b : ws_->findChildren<QPushButton*>())
+      if (b->text() == "Drape") b->click();
+    QCOMPARE(drape.size(), 1);
+    QCOMPARE(drape.at(0).at(0).value<Garment>().pieces.size(), 1u);
+    const auto sent = drape.at(0).at(1).value<std::optional<GarmentTexture>>();
+    QVERIFY(sent.has_value());
+    QCOMPARE(sent->width_cm, 20.0);
   }
 
   void the_selected_region_of_the_document_becomes_a_piece_with_its_fabric() {
