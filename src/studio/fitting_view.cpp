@@ -69,7 +69,8 @@ render::SceneMesh clustered(const render::SceneMesh& mesh, float cell) {
 }
 
 // The live body's grid: coarse enough to cut the triangles to about a
-// fifth, fine enough that the body keeps its shape under the cloth.
+// quarter (the women-38 avatar: 42,692 to 9,830), fine enough that the body
+// keeps its shape under the cloth.
 constexpr float kLiveBodyCellM = 0.02f;
 
 }  // namespace
