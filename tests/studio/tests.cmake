@@ -33,7 +33,10 @@ target_include_directories(studio_fitting_tests PRIVATE ${PROJECT_SOURCE_DIR}/te
 target_compile_definitions(studio_fitting_tests PRIVATE TOILE_SHARED_DATA="${TOILE_SHARED_DATA}")
 add_test(NAME studio_fitting_tests
          COMMAND xvfb-run -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:studio_fitting_tests>)
-set_tests_properties(studio_fitting_tests PROPERTIES TIMEOUT 900 ENVIRONMENT
+# A whole drape in the GUI: labelled slow (the sanitizer run leaves it out,
+# as it does the drape matrix) and run alone, so no other test loads the
+# cores while it measures the window's responsiveness.
+set_tests_properties(studio_fitting_tests PROPERTIES TIMEOUT 900 LABELS slow RUN_SERIAL ON ENVIRONMENT
   "QT_QPA_PLATFORM=xcb;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/studio/lsan.supp")
 
 # The pattern workspace: no GL, so the offscreen platform.
