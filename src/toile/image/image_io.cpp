@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/core/utils/logger.hpp>
@@ -89,11 +90,29 @@ void configure_decoders() {
   (void)configured;
 }
 
+// Whether the bytes start like one of the formats Toile reads. Debian's
+// OpenCV also hands unknown data to GDAL and GDCM, whose readers abort the
+// process on some malformed files (a 40-byte "NITF" file hit an assertion
+// in GDCM; found by fuzzing): only these formats reach cv::imdecode.
+bool has_supported_signature(std::span<const unsigned char> b) {
+  const auto starts = [&](std::string_view magic, std::size_t at = 0) {
+    return b.size() >= at + magic.size() &&
+           std::equal(magic.begin(), magic.end(), b.begin() + static_cast<std::ptrdiff_t>(at),
+                      [](char m, unsigned char c) { return static_cast<unsigned char>(m) == c; });
+  };
+  return starts("\x89PNG\r\n\x1a\n") || starts("\xff\xd8\xff") || starts("BM") ||
+         starts(std::string_view("II*\0", 4)) || starts(std::string_view("MM\0*", 4)) ||
+         (starts("RIFF") && starts("WEBP", 8));
+}
+
 }  // namespace
 
 cv::Mat decode_image(std::span<const unsigned char> bytes, const std::string& name) {
   configure_decoders();
   if (bytes.empty()) throw InputError(name + ": empty file, expected an image");
+  if (!has_supported_signature(bytes)) {
+    throw InputError(name + ": not a PNG, JPEG, TIFF, BMP or WebP image");
+  }
   if (auto size = sniff_image_size(bytes)) {
     if (size->width <= 0 || size->height <= 0) {
       throw InputError(name + ": image header declares an empty image (" +
