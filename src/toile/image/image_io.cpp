@@ -111,7 +111,7 @@ cv::Mat decode_image(std::span<const unsigned char> bytes, const std::string& na
   configure_decoders();
   if (bytes.empty()) throw InputError(name + ": empty file, expected an image");
   if (!has_supported_signature(bytes)) {
-    throw InputError(name + ": not a PNG, JPEG, TIFF, BMP or WebP image");
+    throw InputError(name + ": not a readable image (not PNG, JPEG, TIFF, BMP or WebP)");
   }
   if (auto size = sniff_image_size(bytes)) {
     if (size->width <= 0 || size->height <= 0) {
