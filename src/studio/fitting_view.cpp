@@ -132,6 +132,10 @@ FittingView::FittingView(QWidget* parent) : QOpenGLWidget(parent) {
 }
 
 FittingView::~FittingView() {
+  // QOpenGLWidget's destructor destroys the context after this one has run:
+  // its aboutToBeDestroyed must not call back into a FittingView that is
+  // gone (UBSan), so the connection goes first.
+  if (context()) disconnect(context(), nullptr, this, nullptr);
   release_gl();
 }
 

@@ -61,6 +61,13 @@ TEST(StudioScreenshot, WholeWindowWithAMappedPhoto) {
 // toile-studio --drape SAMPLE --simulate --screenshot: the 3D workspace
 // with the sample dress draped on the avatar, the whole window written.
 TEST(StudioScreenshot, DrapeSimulatesTheSampleAndWritesTheWindow) {
+#if defined(__SANITIZE_ADDRESS__)
+  // The 3D view's GL driver (Mesa's llvmpipe, loaded with dlopen) leaks a
+  // little at exit, and LeakSanitizer cannot name the library for its
+  // suppression (the frames come unsymbolized). The 3D workspace's tests
+  // run in the dev build, as the drape matrix does (label slow).
+  GTEST_SKIP() << "a whole drape in the GL view: dev build only";
+#endif
   test::TempDir dir;
   const fs::path png = dir / "drape.png";
   const std::string cmd =
