@@ -1,6 +1,10 @@
 #pragma once
 // Small helpers shared by the tests.
 
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
@@ -28,6 +32,25 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+/// What a shell command did: its exit code (−1 when it did not exit) and
+/// its output.
+struct CommandResult {
+  int code;
+  std::string output;
+};
+
+/// Runs `command` through the shell and collects its standard output (add
+/// "2>&1" for its errors too).
+inline CommandResult run_command(const std::string& command) {
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {-1, ""};
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
 
 /// The third-party data folder (../shared/data), or empty when absent.
 inline std::filesystem::path shared_data() {

@@ -33,30 +33,6 @@ namespace fs = std::filesystem;
 namespace toile::cli {
 namespace {
 
-render::SceneMesh scene_mesh(const NamedMesh& named) {
-  render::SceneMesh out;
-  for (const Eigen::Vector3d& p : named.mesh.positions) {
-    for (int k = 0; k < 3; ++k) out.positions.push_back(static_cast<float>(p[k]));
-  }
-  for (const Eigen::Vector3d& n : named.mesh.normals) {
-    for (int k = 0; k < 3; ++k) out.normals.push_back(static_cast<float>(n[k]));
-  }
-  for (const auto& t : named.mesh.triangles) {
-    for (int v : t) out.indices.push_back(static_cast<std::uint32_t>(v));
-  }
-  out.base_color = named.base_colour.head<3>().cast<float>();
-  out.two_sided = named.double_sided;
-  if (named.double_sided) {  // cloth: matte
-    out.shininess = 8.0f;
-    out.specular = 0.05f;
-  }
-  return out;
-}
-
-// The fit map's full scale: the strain at which its colours saturate, the
-// 10% Provot's correction allows.
-constexpr double kFitMapScale = 0.10;
-
 // A legend along the bottom of a fit-map view: the colour ramp from
 // compression to stretch, labelled in percent.
 void draw_fit_map_legend(cv::Mat& bgr) {
@@ -64,8 +40,8 @@ void draw_fit_map_legend(cv::Mat& bgr) {
   const int bar_w = w / 2, bar_h = std::max(8, h / 64);
   const int x0 = (w - bar_w) / 2, y0 = h - 3 * bar_h;
   for (int x = 0; x < bar_w; ++x) {
-    const double strain = kFitMapScale * (2.0 * x / (bar_w - 1) - 1.0);
-    const Eigen::Vector3f c = fit_map_colour(strain, kFitMapScale);
+    const double strain = kFitMapFullScale * (2.0 * x / (bar_w - 1) - 1.0);
+    const Eigen::Vector3f c = fit_map_colour(strain, kFitMapFullScale);
     const cv::Scalar colour(render::encode_srgb8(c.z()), render::encode_srgb8(c.y()),
                             render::encode_srgb8(c.x()));
     cv::line(bgr, {x0 + x, y0}, {x0 + x, y0 + bar_h}, colour);
@@ -79,7 +55,7 @@ void draw_fit_map_legend(cv::Mat& bgr) {
     cv::putText(bgr, text, {x - size.width / 2, y0 - bar_h / 2}, cv::FONT_HERSHEY_SIMPLEX, font,
                 cv::Scalar(235, 235, 235), thickness, cv::LINE_AA);
   };
-  const int percent = static_cast<int>(std::lround(100 * kFitMapScale));
+  const int percent = static_cast<int>(std::lround(100 * kFitMapFullScale));
   label("-" + std::to_string(percent) + "% (compressed)", x0);
   label("0", x0 + bar_w / 2);
   label("+" + std::to_string(percent) + "% (stretched)", x0 + bar_w);
@@ -98,13 +74,7 @@ void write_renders(const fs::path& dir, const DrapeBody& body, const ClothModel&
   render::Scene scene;
   scene.meshes = {scene_mesh(body_named), scene_mesh(garment_named)};
   if (fit_map) {
-    render::SceneMesh& garment = scene.meshes[1];
-    garment.base_color = Eigen::Vector3f::Ones();
-    const std::vector<double> strain = particle_strain(cloth);
-    for (const int p : particle_of_vertex) {
-      const Eigen::Vector3f c = fit_map_colour(strain[static_cast<std::size_t>(p)], kFitMapScale);
-      garment.colors.insert(garment.colors.end(), {c.x(), c.y(), c.z()});
-    }
+    paint_fit_map(scene.meshes[1], particle_strain(cloth), particle_of_vertex);
   }
   Eigen::AlignedBox3d box = mesh_bounds(body_named.mesh);
   box.extend(mesh_bounds(garment_named.mesh));

@@ -75,9 +75,6 @@ constexpr float kLiveBodyCellM = 0.02f;
 
 }  // namespace
 
-// The strain at which the fit map's colours saturate: the CLI's (drape --fit-map).
-constexpr double kFitMapScale = 0.10;
-
 // The fit map's colour ramp from compression to stretch, labelled in
 // percent, over the bottom of the view.
 class FitMapLegend : public QWidget {
@@ -96,8 +93,8 @@ class FitMapLegend : public QWidget {
     p.drawRoundedRect(rect(), 6, 6);
     const QRect bar(14, 26, width() - 28, 12);
     for (int x = 0; x < bar.width(); ++x) {
-      const double strain = kFitMapScale * (2.0 * x / (bar.width() - 1) - 1.0);
-      const Eigen::Vector3f c = fit_map_colour(strain, kFitMapScale);
+      const double strain = kFitMapFullScale * (2.0 * x / (bar.width() - 1) - 1.0);
+      const Eigen::Vector3f c = fit_map_colour(strain, kFitMapFullScale);
       p.setPen(QColor(render::encode_srgb8(c.x()), render::encode_srgb8(c.y()),
                       render::encode_srgb8(c.z())));
       p.drawLine(bar.left() + x, bar.top(), bar.left() + x, bar.bottom());
@@ -106,7 +103,7 @@ class FitMapLegend : public QWidget {
     QFont f = font();
     f.setPointSizeF(8.5);
     p.setFont(f);
-    const int percent = static_cast<int>(std::lround(100 * kFitMapScale));
+    const int percent = static_cast<int>(std::lround(100 * kFitMapFullScale));
     const QRect labels(bar.left(), 6, bar.width(), 18);
     p.drawText(labels, Qt::AlignLeft | Qt::AlignVCenter, QString("−%1% compressed").arg(percent));
     p.drawText(labels, Qt::AlignHCenter | Qt::AlignVCenter, tr("Strain"));

@@ -31,26 +31,14 @@ namespace fs = std::filesystem;
 namespace toile::studio {
 namespace {
 
-constexpr double kFitMapScale = 0.10;  // as the view's legend
 constexpr const char* kDefaultSample = "sleeveless_dress";
 
-render::SceneMesh scene_mesh(const NamedMesh& named) {
-  render::SceneMesh out;
-  for (const Eigen::Vector3d& p : named.mesh.positions)
-    for (int k = 0; k < 3; ++k) out.positions.push_back(static_cast<float>(p[k]));
-  for (const Eigen::Vector3d& n : named.mesh.normals)
-    for (int k = 0; k < 3; ++k) out.normals.push_back(static_cast<float>(n[k]));
-  for (const auto& t : named.mesh.triangles)
-    for (int v : t) out.indices.push_back(static_cast<std::uint32_t>(v));
-  out.base_color = named.base_colour.head<3>().cast<float>();
-  out.two_sided = named.double_sided;
-  if (named.double_sided) {  // cloth: matte
-    out.shininess = 8.0f;
-    out.specular = 0.05f;
-  } else {  // skin
-    out.shininess = 40.0f;
-    out.specular = 0.15f;
-  }
+// The body as the view draws it: a little glossier than the renderer's
+// default, as skin.
+render::SceneMesh body_scene_mesh(const DrapeBody& body) {
+  render::SceneMesh out = scene_mesh(body_mesh(body));
+  out.shininess = 40.0f;
+  out.specular = 0.15f;
   return out;
 }
 
@@ -259,50 +247,34 @@ void FittingWorkspace::update_buttons() {
 // ---- body and garment ------------------------------------------------------
 
 void FittingWorkspace::set_avatar(const std::string& size) {
-  ++body_jobs_;
-  update_buttons();
   body_label_->setText(tr("Making the avatar…"));
-  auto* watcher = new QFutureWatcher<std::pair<std::optional<DrapeBody>, QString>>(this);
-  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {
-    auto [body, err] = watcher->result();
-    watcher->deleteLater();
-    --body_jobs_;
-    if (body) {
-      body_ready(std::move(*body));
-    } else {
-      update_buttons();
-      emit error(tr("Avatar"), err);
-    }
-  });
-  watcher->setFuture(QtConcurrent::run([size] {
-    try {
-      return std::pair<std::optional<DrapeBody>, QString>(avatar_body(size), {});
-    } catch (const std::exception& e) {
-      return std::pair<std::optional<DrapeBody>, QString>(std::nullopt, e.what());
-    }
-  }));
+  make_body([size] { return avatar_body(size); }, tr("Avatar"));
 }
 
 void FittingWorkspace::load_body_file(const fs::path& file) {
+  body_label_->setText(tr("Reading %1…").arg(QString::fromStdString(file.filename().string())));
+  make_body([file] { return load_body(file); }, tr("Import body"));
+}
+
+void FittingWorkspace::make_body(std::function<DrapeBody()> make, const QString& error_title) {
   ++body_jobs_;
   update_buttons();
-  body_label_->setText(tr("Reading %1…").arg(QString::fromStdString(file.filename().string())));
   auto* watcher = new QFutureWatcher<std::pair<std::optional<DrapeBody>, QString>>(this);
-  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, error_title] {
     auto [body, err] = watcher->result();
     watcher->deleteLater();
     --body_jobs_;
     if (body) {
       body_ready(std::move(*body));
-    } else {
-      body_label_->setText(body_ ? QString::fromStdString(body_->source) : QString());
-      update_buttons();
-      emit error(tr("Import body"), err);
+      return;
     }
+    body_label_->setText(body_ ? QString::fromStdString(body_->source) : QString());
+    update_buttons();
+    emit error(error_title, err);
   });
-  watcher->setFuture(QtConcurrent::run([file] {
+  watcher->setFuture(QtConcurrent::run([make = std::move(make)] {
     try {
-      return std::pair<std::optional<DrapeBody>, QString>(load_body(file), {});
+      return std::pair<std::optional<DrapeBody>, QString>(make(), {});
     } catch (const std::exception& e) {
       return std::pair<std::optional<DrapeBody>, QString>(std::nullopt, e.what());
     }
@@ -315,7 +287,7 @@ void FittingWorkspace::body_ready(DrapeBody body) {
                  tr(" · %1 triangles").arg(body_->mesh.triangle_count());
   for (const std::string& w : body_->warnings) text += "\n" + QString::fromStdString(w);
   body_label_->setText(text);
-  view_->set_body(scene_mesh(body_mesh(*body_)));
+  view_->set_body(body_scene_mesh(*body_));
   if (!sample_.empty()) {
     try {
       garment_ = make_sample_garment(sample_, body_measurements(*body_));
@@ -508,11 +480,7 @@ void FittingWorkspace::show_result() {
   render::SceneMesh g = scene_mesh(named);
   const bool fit_map = fit_map_ && running_stage_ == DrapeStage::kDraped;
   if (fit_map) {
-    g.base_color = Eigen::Vector3f::Ones();
-    for (const int p : particle_of_vertex_) {
-      const Eigen::Vector3f c = fit_map_colour(strain_[static_cast<std::size_t>(p)], kFitMapScale);
-      g.colors.insert(g.colors.end(), {c.x(), c.y(), c.z()});
-    }
+    paint_fit_map(g, strain_, particle_of_vertex_);
   } else if (texture_ && !texture_->bgr.empty() && texture_->width_cm > 0 &&
              texture_->height_cm > 0) {
     // The garment's uvs are metres of fabric; the texture repeats every

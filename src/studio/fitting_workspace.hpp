@@ -8,6 +8,7 @@
 // be shown as a fit map and exported as glTF, OBJ or PNG views.
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -88,6 +89,9 @@ class FittingWorkspace : public QWidget {
 
  private:
   void build_ui();
+  // Makes a body off the GUI thread: body_ready() takes it, or its error is
+  // shown under `error_title`.
+  void make_body(std::function<DrapeBody()> make, const QString& error_title);
   void body_ready(DrapeBody body);
   void start_run(DrapeStage stage);
   void on_finished(const DrapeOutcome& outcome);

@@ -25,20 +25,11 @@ namespace fs = std::filesystem;
 namespace toile {
 namespace {
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr
-};
+using Result = test::CommandResult;  // output: stdout and stderr
 
 // Runs `toile ARGS` with `env` (assignments, `env -u NAME` words) before it.
 Result toile(const std::string& args, const std::string& env = "") {
-  const std::string cmd = "env " + env + " " + TOILE_CLI + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return test::run_command("env " + env + " " + TOILE_CLI + " " + args + " 2>&1");
 }
 
 bool has(const std::string& text, const std::string& part) {
@@ -53,8 +44,8 @@ class CatalogCli : public ::testing::Test {
   }
   nlohmann::json catalog_json(const std::string& args) {
     const Result r = catalog(args + " --json");
-    EXPECT_EQ(r.code, 0) << args << "\n" << r.out;
-    return nlohmann::json::parse(r.out);
+    EXPECT_EQ(r.code, 0) << args << "\n" << r.output;
+    return nlohmann::json::parse(r.output);
   }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::string image(const std::string& name, int value) const {
@@ -69,7 +60,7 @@ TEST_F(CatalogCli, AddsListsShowsSearchesAndRemoves) {
   // A --tag before the file leaves the file to be the file.
   EXPECT_TRUE(has(catalog("add-photo --tag front " + image("model.png", 10) +
                           " --title 'Studio look' --tag side")
-                      .out,
+                      .output,
                   "added photo 'model' (#10)"));  // after the nine built-in fabrics
   const nlohmann::json added =
       catalog_json("add-fabric " + image("blue.png", 200) +
@@ -87,12 +78,12 @@ TEST_F(CatalogCli, AddsListsShowsSearchesAndRemoves) {
 
   // Aligned columns: each header starts where its column's cells start.
   const Result list = catalog("list --kind photo");
-  ASSERT_EQ(list.code, 0) << list.out;
-  const std::string header = list.out.substr(0, list.out.find('\n'));
-  const std::string row = list.out.substr(header.size() + 1);
-  EXPECT_EQ(row.find("model"), header.find("NAME")) << list.out;
-  EXPECT_EQ(row.find("32x24"), header.find("SIZE")) << list.out;
-  EXPECT_EQ(row.find("Studio look"), header.find("TITLE")) << list.out;
+  ASSERT_EQ(list.code, 0) << list.output;
+  const std::string header = list.output.substr(0, list.output.find('\n'));
+  const std::string row = list.output.substr(header.size() + 1);
+  EXPECT_EQ(row.find("model"), header.find("NAME")) << list.output;
+  EXPECT_EQ(row.find("32x24"), header.find("SIZE")) << list.output;
+  EXPECT_EQ(row.find("Studio look"), header.find("TITLE")) << list.output;
   EXPECT_EQ(catalog_json("list").size(), 11u);
   EXPECT_EQ(catalog_json("list --kind fabric --tag indigo").size(), 1u);
 
@@ -103,12 +94,12 @@ TEST_F(CatalogCli, AddsListsShowsSearchesAndRemoves) {
   EXPECT_EQ(shown["title"], "Studio look");
   EXPECT_EQ(shown["tags"], nlohmann::json({"front", "side"}));
   EXPECT_TRUE(fs::exists(shown["thumbnail"].get<std::string>()));
-  EXPECT_TRUE(has(catalog("show blue").out, "composition  98% cotton"));
+  EXPECT_TRUE(has(catalog("show blue").output, "composition  98% cotton"));
 
-  EXPECT_TRUE(has(catalog("remove model").out, "removed photo 'model'"));
+  EXPECT_TRUE(has(catalog("remove model").output, "removed photo 'model'"));
   const Result gone = catalog("show model");
   EXPECT_EQ(gone.code, 1);
-  EXPECT_TRUE(has(gone.out, "no item named 'model'")) << gone.out;
+  EXPECT_TRUE(has(gone.output, "no item named 'model'")) << gone.output;
   EXPECT_EQ(catalog("list --kind shoe").code, 2);
 }
 
@@ -134,9 +125,9 @@ TEST_F(CatalogCli, BadImagesExitWithOneAndStoreNothing) {
   std::ofstream(dir_ / "words.jpg") << "not a photo at all";
   for (const std::string name : {"cut.png", "words.jpg"}) {
     const Result r = catalog("add-photo " + path(name));
-    EXPECT_EQ(r.code, 1) << r.out;
-    EXPECT_TRUE(has(r.out, path(name))) << r.out;
-    EXPECT_TRUE(has(r.out, "not a readable image")) << r.out;
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_TRUE(has(r.output, path(name))) << r.output;
+    EXPECT_TRUE(has(r.output, "not a readable image")) << r.output;
   }
   EXPECT_EQ(catalog_json("list --kind photo").size(), 0u);
   EXPECT_FALSE(fs::exists(dir_ / "cat" / "files"));
@@ -144,15 +135,15 @@ TEST_F(CatalogCli, BadImagesExitWithOneAndStoreNothing) {
 
 TEST_F(CatalogCli, CheckRepairExportAndImport) {
   catalog("add-fabric " + image("a.png", 3) + " --repeat-cm 8,6 --tag wool");
-  EXPECT_TRUE(has(catalog("check").out, "ok"));
+  EXPECT_TRUE(has(catalog("check").output, "ok"));
   // A file no row names, as a killed add leaves one.
   const fs::path orphan = dir_ / "cat" / "files" / "00" / (std::string(64, '0') + ".png");
   fs::create_directories(orphan.parent_path());
   fs::copy_file(path("a.png"), orphan);
   const Result found = catalog("check");
   EXPECT_EQ(found.code, 1);
-  EXPECT_TRUE(has(found.out, "orphan file: " + orphan.string())) << found.out;
-  EXPECT_TRUE(has(found.out, "run toile catalog check --repair")) << found.out;
+  EXPECT_TRUE(has(found.output, "orphan file: " + orphan.string())) << found.output;
+  EXPECT_TRUE(has(found.output, "run toile catalog check --repair")) << found.output;
   const nlohmann::json repaired = catalog_json("check --repair");
   EXPECT_TRUE(repaired["clean"].get<bool>());
   EXPECT_EQ(repaired["orphan_files"][0], orphan.string());
@@ -163,8 +154,8 @@ TEST_F(CatalogCli, CheckRepairExportAndImport) {
   ASSERT_EQ(exported["files"].size(), 2u);
   EXPECT_TRUE(fs::exists(dir_ / "out" / "a.png"));
   const Result imported = toile("catalog import " + path("out") + " --json --catalog " + path("b"));
-  ASSERT_EQ(imported.code, 0) << imported.out;
-  const nlohmann::json item = nlohmann::json::parse(imported.out)["added"][0]["item"];
+  ASSERT_EQ(imported.code, 0) << imported.output;
+  const nlohmann::json item = nlohmann::json::parse(imported.output)["added"][0]["item"];
   EXPECT_EQ(item["name"], "a");
   EXPECT_EQ(item["fabric"]["repeat_cm"], nlohmann::json({8.0, 6.0}));
   EXPECT_EQ(item["tags"], nlohmann::json({"wool"}));
@@ -181,7 +172,7 @@ TEST_F(CatalogCli, MapAndDrapeTakeCatalogReferences) {
   // From the catalog, the same pixels as from the files with the same scale.
   const Result by_ref = toile("map --photo photo:model --fabric fabric:silky" + region + cat +
                               " -o " + path("ref.png") + " --save-doc " + path("look.xml"));
-  ASSERT_EQ(by_ref.code, 0) << by_ref.out;
+  ASSERT_EQ(by_ref.code, 0) << by_ref.output;
   ASSERT_EQ(toile("map --photo " + path("photo.png") + " --fabric " + path("swatch.png") +
                   " --fabric-ppcm 25" + region + " -o " + path("file.png"))
                 .code,
@@ -202,25 +193,25 @@ TEST_F(CatalogCli, MapAndDrapeTakeCatalogReferences) {
   const Result preset = toile("map --photo photo:model --fabric fabric:denim" + region + cat +
                               " -o " + path("x.png"));
   EXPECT_EQ(preset.code, 1);
-  EXPECT_TRUE(has(preset.out, "fabric:denim: has no image")) << preset.out;
+  EXPECT_TRUE(has(preset.output, "fabric:denim: has no image")) << preset.output;
   const Result wrong = toile("map --photo fabric:silky --fabric fabric:silky" + region + cat +
                              " -o " + path("x.png"));
   EXPECT_EQ(wrong.code, 1);
-  EXPECT_TRUE(has(wrong.out, "names a fabric, expected a photo")) << wrong.out;
+  EXPECT_TRUE(has(wrong.output, "names a fabric, expected a photo")) << wrong.output;
 
   // toile drape: a style and a fabric's physical properties from the catalog.
   catalog("add-style " + std::string(TOILE_SOURCE_DIR) + "/data/garments/straight_skirt.json");
   const Result drape =
       toile("drape --pattern style:straight_skirt --fabric fabric:silky" + cat +
             " --stop-after arranged -q -o " + path("skirt.glb") + " --report " + path("r.json"));
-  ASSERT_EQ(drape.code, 0) << drape.out;
+  ASSERT_EQ(drape.code, 0) << drape.output;
   const nlohmann::json report = nlohmann::json::parse(read_file(path("r.json")));
   EXPECT_EQ(report["garment"], "straight_skirt");
   EXPECT_EQ(report["fabric"], "fabric:silky");
   const Result missing =
       toile("drape --pattern style:gown" + cat + " --stop-after arranged -q -o " + path("g.glb"));
   EXPECT_EQ(missing.code, 1);
-  EXPECT_TRUE(has(missing.out, "no style named 'gown'")) << missing.out;
+  EXPECT_TRUE(has(missing.output, "no style named 'gown'")) << missing.output;
   EXPECT_FALSE(fs::exists(dir_ / "g.glb"));
 }
 

@@ -20,19 +20,10 @@
 namespace toile {
 namespace {
 
-struct Outcome {
-  int code;
-  std::string output;  // stdout and stderr
-};
+using Outcome = test::CommandResult;  // output: stdout and stderr
 
 Outcome run(const std::string& args) {
-  const std::string cmd = std::string(TOILE_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return test::run_command(std::string(TOILE_CLI) + " " + args + " 2>&1");
 }
 
 TEST(Cli, HelpWorksAndBadArgumentsExitWithTwo) {

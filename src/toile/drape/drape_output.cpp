@@ -1,6 +1,7 @@
 #include "toile/drape/drape_output.hpp"
 
 #include <array>
+#include <cstdint>
 #include <map>
 #include <tuple>
 
@@ -50,6 +51,26 @@ NamedMesh garment_mesh(const ClothModel& cloth, std::vector<int>* particle_of_ve
       corners[static_cast<std::size_t>(k)] = it->second;
     }
     out.mesh.triangles.push_back(corners);
+  }
+  return out;
+}
+
+render::SceneMesh scene_mesh(const NamedMesh& named) {
+  render::SceneMesh out;
+  for (const Eigen::Vector3d& p : named.mesh.positions) {
+    for (int k = 0; k < 3; ++k) out.positions.push_back(static_cast<float>(p[k]));
+  }
+  for (const Eigen::Vector3d& n : named.mesh.normals) {
+    for (int k = 0; k < 3; ++k) out.normals.push_back(static_cast<float>(n[k]));
+  }
+  for (const auto& t : named.mesh.triangles) {
+    for (int v : t) out.indices.push_back(static_cast<std::uint32_t>(v));
+  }
+  out.base_color = named.base_colour.head<3>().cast<float>();
+  out.two_sided = named.double_sided;
+  if (named.double_sided) {  // cloth: matte
+    out.shininess = 8.0f;
+    out.specular = 0.05f;
   }
   return out;
 }

@@ -11,6 +11,7 @@
 #include "toile/drape/body.hpp"
 #include "toile/drape/drape.hpp"
 #include "toile/mesh/mesh_io.hpp"
+#include "toile/render/scene_renderer.hpp"
 #include "toile/sim/cloth_model.hpp"
 
 namespace toile {
@@ -24,6 +25,10 @@ NamedMesh garment_mesh(const ClothModel& cloth, std::vector<int>* particle_of_ve
 
 /// The body as a mesh, with its vertex normals.
 NamedMesh body_mesh(const DrapeBody& body);
+
+/// A mesh as the renderer draws it: a double-sided (cloth) mesh matte and
+/// lit on both faces, any other with the renderer's default material.
+render::SceneMesh scene_mesh(const NamedMesh& named);
 
 /// Writes body and garment as glTF binary (simulation frame: metres, y up,
 /// as glTF wants). Atomic; OutputError on failure.

@@ -35,4 +35,14 @@ Eigen::Vector3f fit_map_colour(double strain, double full_scale) {
                     : Eigen::Vector3f(0.85f * fade, 0.85f * fade, 0.9f);
 }
 
+void paint_fit_map(render::SceneMesh& garment, const std::vector<double>& strain,
+                   const std::vector<int>& particle_of_vertex) {
+  garment.base_color = Eigen::Vector3f::Ones();
+  garment.colors.clear();
+  for (const int p : particle_of_vertex) {
+    const Eigen::Vector3f c = fit_map_colour(strain[static_cast<std::size_t>(p)], kFitMapFullScale);
+    garment.colors.insert(garment.colors.end(), {c.x(), c.y(), c.z()});
+  }
+}
+
 }  // namespace toile

@@ -9,5 +9,5 @@ add_library(toile_drape
 )
 target_include_directories(toile_drape PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(toile_drape
-  PUBLIC toile_core toile_mesh toile_collide toile_avatar nlohmann_json::nlohmann_json
+  PUBLIC toile_core toile_mesh toile_collide toile_avatar toile_render nlohmann_json::nlohmann_json
   PRIVATE toile_warnings)

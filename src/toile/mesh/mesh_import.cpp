@@ -28,7 +28,6 @@ namespace {
 // Larger than any body in any unit: 10⁹ mm is 1,000 km.
 constexpr double kMaxCoordinate = 1e9;
 
-
 /// Every triangle of the file in the file's world space (node transforms
 /// applied), before welding: the meshes' vertices side by side.
 struct Soup {
