@@ -107,12 +107,13 @@ Garment skirt(const std::string& name, const Measurements& m, bool a_line) {
 }
 
 // A bodice front or back (y up from the hem, centre line at x = half_hem):
-// hem, sides, armholes, shoulders and neckline.
+// hem, sides, armholes, shoulders and neckline. The armhole ends
+// `armhole_drop` cm below the measured armhole depth.
 Piece bodice(const std::string& name, PieceSide side, const Measurements& m, double length,
              double half_hem, double half_hip, double half_waist, double half_bust,
-             double neck_drop) {
+             double neck_drop, double armhole_drop) {
   const double c = half_hem;
-  const double underarm = length - m.armhole_depth;
+  const double underarm = length - m.armhole_depth - armhole_drop;
   const double waist_y = length - m.waist_length;
   const double hip_y = waist_y - m.waist_to_hip;
   const double half_shoulder = m.shoulder_width / 2 - 1.5;
@@ -162,9 +163,13 @@ Garment sleeveless_dress(const Measurements& m) {
   g.name = "sleeveless_dress";
   const double length = m.waist_length + m.waist_to_knee;
   for (const PieceSide side : {PieceSide::kFront, PieceSide::kBack}) {
-    Piece p = bodice(side == PieceSide::kFront ? "front" : "back", side, m, length,
-                     (m.hip + 4) / 4 + 5, (m.hip + 4) / 4, (m.waist + 4) / 4, (m.bust + 6) / 4,
-                     side == PieceSide::kFront ? 8 : 2);
+    const bool front = side == PieceSide::kFront;
+    // A semi-fitted dress: 10 cm of ease at the bust and the armhole 1 cm
+    // below the block's. With the 6 cm of a fitted block and no darts, the
+    // drape stretched the front across the bust and the back across the
+    // shoulder blades by 10% (docs/benchmarks.md, "Draping").
+    Piece p = bodice(front ? "front" : "back", side, m, length, (m.hip + 4) / 4 + 5,
+                     (m.hip + 4) / 4, (m.waist + 4) / 4, (m.bust + 10) / 4, front ? 8 : 2, 1);
     p.arrangement = around("bust", side, m.bust / (2 * std::numbers::pi) + 4);
     g.pieces.push_back(p);
   }
@@ -176,9 +181,12 @@ Garment sleeveless_dress(const Measurements& m) {
 }
 
 // A short sleeve whose cap halves are as long as the armholes they join:
-// the cap height is found by bisection.
+// the cap height is found by bisection. A T-shirt's sleeve is roomy: 14 cm
+// of ease round the upper arm (with 6 cm, the cap came out nearly flat, a
+// sleeve for a raised arm, which stood out from an A-posed arm and
+// stretched the shoulders by 10–15%).
 Piece sleeve(const std::string& name, const Measurements& m, double armhole_length) {
-  const double bw = (m.upper_arm + 6) / 2, under = 16;
+  const double bw = (m.upper_arm + 14) / 2, under = 16;
   auto build = [&](double cap) {
     Outline o(Vec2(1, 0));
     o.line("hem", {{2 * bw - 1, 0}});
@@ -201,8 +209,10 @@ Garment tshirt(const Measurements& m) {
   g.name = "tshirt";
   const double length = 65, half = m.bust / 4 + 3;
   for (const PieceSide side : {PieceSide::kFront, PieceSide::kBack}) {
+    // The armhole 4 cm below the block's, as a T-shirt's is: deep enough
+    // for the roomy sleeve's cap to rise over the shoulder.
     Piece p = bodice(side == PieceSide::kFront ? "front" : "back", side, m, length, half, half,
-                     half, half, side == PieceSide::kFront ? 7 : 2);
+                     half, half, side == PieceSide::kFront ? 7 : 2, 4);
     p.arrangement = around("bust", side, m.bust / (2 * std::numbers::pi) + 4);
     g.pieces.push_back(p);
   }
