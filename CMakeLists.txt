@@ -30,6 +30,14 @@ if(TOILE_SANITIZE)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The libFuzzer targets (tests/fuzz) need every library built with
+# libFuzzer's coverage instrumentation; the targets alone link libFuzzer.
+if(TOILE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TOILE_FUZZ needs clang (libFuzzer): use the asan preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(cmake/Dependencies.cmake)
 

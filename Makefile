@@ -28,16 +28,16 @@ studio: setup
 	@./build/release/src/studio/toile-studio $(DOC)
 
 # Every test through CTest, then the same tests under ASan+UBSan but those
-# labelled slow (the dozen whole drapes of drape_matrix_tests).
+# labelled slow (the dozen whole drapes of drape_matrix_tests), then every
+# reader's libFuzzer target for 10 s so that regressions show.
 test: build asan
 	@ctest --preset dev -j2
 	@ctest --preset asan -j2 -LE slow
+	@FUZZ_SECONDS=10 bash scripts/fuzz
 
-# Every reader's libFuzzer target for FUZZ_SECONDS each (default 60):
-# build/fuzz, clang with ASan + UBSan (tests/fuzz, scripts/fuzz).
-fuzz: setup
-	@cmake --preset fuzz >/dev/null
-	@cmake --build --preset fuzz
+# Every reader's libFuzzer target for FUZZ_SECONDS each (default 60), from
+# the ASan + UBSan build (clang; tests/fuzz, scripts/fuzz).
+fuzz: asan
 	@bash scripts/fuzz
 
 bench: release

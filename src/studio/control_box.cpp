@@ -144,18 +144,18 @@ ControlBox::ControlBox(StudioDocument* doc, QWidget* parent) : QWidget(parent), 
   auto edit = [this](const QString& text, MergeKey key, auto change) {
     if (!refreshing_) doc_->edit_selected(text, change, key);
   };
-  connect(scale_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
+  connect(scale_, &QDoubleSpinBox::valueChanged, this, [=](double v) {
     edit(tr("Fabric scale"), MergeKey::kScale, [v](RegionSpec& r) { r.placement.px_per_cm = v; });
   });
-  connect(rotation_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
+  connect(rotation_, &QDoubleSpinBox::valueChanged, this, [=](double v) {
     edit(tr("Fabric rotation"), MergeKey::kRotation,
          [v](RegionSpec& r) { r.placement.rotation_deg = v; });
   });
-  connect(offset_x_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
+  connect(offset_x_, &QDoubleSpinBox::valueChanged, this, [=](double v) {
     edit(tr("Fabric offset"), MergeKey::kOffset,
          [v](RegionSpec& r) { r.placement.offset_cm.x = v; });
   });
-  connect(offset_y_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
+  connect(offset_y_, &QDoubleSpinBox::valueChanged, this, [=](double v) {
     edit(tr("Fabric offset"), MergeKey::kOffset,
          [v](RegionSpec& r) { r.placement.offset_cm.y = v; });
   });
@@ -163,15 +163,15 @@ ControlBox::ControlBox(StudioDocument* doc, QWidget* parent) : QWidget(parent), 
     const auto mode = static_cast<ShadingMode>(mode_->currentData().toInt());
     edit(tr("Shading mode"), MergeKey::kNone, [mode](RegionSpec& r) { r.shading.mode = mode; });
   });
-  connect(strength_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
+  connect(strength_, &QDoubleSpinBox::valueChanged, this, [=](double v) {
     edit(tr("Shading strength"), MergeKey::kStrength,
          [v](RegionSpec& r) { r.shading.strength = static_cast<float>(v); });
   });
-  connect(gloss_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
+  connect(gloss_, &QDoubleSpinBox::valueChanged, this, [=](double v) {
     edit(tr("Gloss"), MergeKey::kGloss,
          [v](RegionSpec& r) { r.shading.gloss = static_cast<float>(v); });
   });
-  connect(feather_, &QDoubleSpinBox::valueChanged, this, [=, this](double v) {
+  connect(feather_, &QDoubleSpinBox::valueChanged, this, [=](double v) {
     edit(tr("Feather"), MergeKey::kFeather,
          [v](RegionSpec& r) { r.feather_px = static_cast<float>(v); });
   });
@@ -210,7 +210,7 @@ void ControlBox::set_mesh_size(int rows, int cols) {
 void ControlBox::generate_mesh() {
   const int rows = rows_->value(), cols = cols_->value();
   doc_->edit_selected(tr("Generate %1 × %2 mesh").arg(rows).arg(cols),
-                      [=, this](RegionSpec& r) { regenerate_mesh(r, rows, cols); });
+                      [=](RegionSpec& r) { regenerate_mesh(r, rows, cols); });
 }
 
 void ControlBox::reset_mesh() {

@@ -245,14 +245,15 @@ void expect_octree_equals_brute_force(const TriangleMesh& mesh, int particles, i
             min_tests_ratio * static_cast<double>(fast_count.triangle_tests))
       << "octree " << fast_count.triangle_tests << ", brute force " << brute_count.triangle_tests;
   // Nothing left inside (within the search distance); all but a few (in
-  // creases narrower than two offsets) at least the offset away.
+  // creases narrower than two offsets: at most 1%, rounded up) at least the
+  // offset away.
   int near = 0;
   for (std::size_t i = 1; i < a.size(); ++i) {
     const double distance = octree.signed_distance(a[i], 0.02);
     EXPECT_GT(distance, 0.0) << i;
     near += distance < 0.005 - 1e-9;
   }
-  EXPECT_LE(near, particles / 100);
+  EXPECT_LE(near, (particles + 99) / 100);
 }
 
 TEST(BodyCollider, OctreeEqualsBruteForceOnASphere) {

@@ -1,15 +1,13 @@
 # The readers' fuzz entries (fuzz_entries.cpp), replayed over the inputs in
 # regressions/ by fuzz_regression_tests in every test build; with
-# TOILE_FUZZ (the `fuzz` preset, clang), one libFuzzer target per entry and
-# the seed writer (scripts/fuzz runs them: `make fuzz`).
+# TOILE_FUZZ (the `asan` preset, clang), one libFuzzer target per entry and
+# the seed writer (scripts/fuzz runs them: `make fuzz`, and `make test` for
+# 10 s each).
 add_library(toile_fuzz_entries STATIC fuzz_entries.cpp)
 target_include_directories(toile_fuzz_entries PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(toile_fuzz_entries PUBLIC toile_cli PRIVATE toile_warnings)
 
 if(TOILE_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "TOILE_FUZZ needs clang (libFuzzer): use the fuzz preset")
-  endif()
   foreach(entry mapping_xml cloth pattern_json garmentcode mesh image cli_args)
     add_executable(fuzz_${entry} fuzz_target.cpp)
     target_compile_definitions(fuzz_${entry} PRIVATE TOILE_FUZZ_ENTRY=${entry})

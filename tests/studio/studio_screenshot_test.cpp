@@ -16,6 +16,16 @@
 #include "test_util.hpp"
 #include "toile/image/image_io.hpp"
 
+// GCC says ASan is on with __SANITIZE_ADDRESS__, clang with __has_feature.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TOILE_HAS_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifndef TOILE_HAS_ADDRESS_SANITIZER
+#define TOILE_HAS_ADDRESS_SANITIZER 0
+#endif
+
 namespace fs = std::filesystem;
 
 namespace toile {
@@ -61,7 +71,7 @@ TEST(StudioScreenshot, WholeWindowWithAMappedPhoto) {
 // toile-studio --drape SAMPLE --simulate --screenshot: the 3D workspace
 // with the sample dress draped on the avatar, the whole window written.
 TEST(StudioScreenshot, DrapeSimulatesTheSampleAndWritesTheWindow) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) || TOILE_HAS_ADDRESS_SANITIZER
   // The 3D view's GL driver (Mesa's llvmpipe, loaded with dlopen) leaks a
   // little at exit, and LeakSanitizer cannot name the library for its
   // suppression (the frames come unsymbolized). The 3D workspace's tests
