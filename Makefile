@@ -12,7 +12,10 @@ build: setup
 	@cmake --preset dev >/dev/null
 	@cmake --build --preset dev
 
+# A build/asan configured with GCC (before the ASan build moved to clang)
+# cannot be reconfigured in place: it is started afresh.
 asan: setup
+	@grep -qs '^CMAKE_CXX_COMPILER:.*clang' build/asan/CMakeCache.txt || rm -rf build/asan
 	@cmake --preset asan >/dev/null
 	@cmake --build --preset asan
 
