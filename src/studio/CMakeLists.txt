@@ -2,8 +2,8 @@
 # logic (document edits, mesh drags, preview rendering, snapping) and the
 # widgets live in toile_studio_lib so that the QTest tests link them; the
 # executable is main.cpp alone (Qt 6 is found in cmake/Dependencies.cmake).
-# The 3D fitting workspace draws with the core's renderer (toile_render) in
-# a QOpenGLWidget and drapes with toile_drape.
+# The 3D fitting workspace draws with the core's offscreen renderer
+# (toile_render, EGL) on a render thread and drapes with toile_drape.
 add_library(toile_studio_lib STATIC
   asset_library.cpp
   bars.cpp
@@ -21,6 +21,7 @@ add_library(toile_studio_lib STATIC
   pattern_edits.cpp
   pattern_workspace.cpp
   photo_piece.cpp
+  piece_fabrics.cpp
   preview.cpp
   recovery.cpp
   render_service.cpp
@@ -33,7 +34,6 @@ set_target_properties(toile_studio_lib PROPERTIES AUTOMOC ON)
 target_include_directories(toile_studio_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(toile_studio_lib
   PUBLIC toile::core toile_catalog toile_drape toile_render Qt6::Widgets Qt6::Concurrent
-         Qt6::OpenGLWidgets
   PRIVATE TBB::tbb toile_warnings)
 
 add_executable(toile-studio main.cpp)

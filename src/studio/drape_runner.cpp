@@ -1,5 +1,7 @@
 #include "studio/drape_runner.hpp"
 
+#include <memory>
+
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "studio/low_priority.hpp"
@@ -19,6 +21,7 @@ DrapeRunner::DrapeRunner(QObject* parent) : QObject(parent) {
 DrapeRunner::~DrapeRunner() {
   stop();
   wait();
+  delete frame_.exchange(nullptr);
 }
 
 void DrapeRunner::start(Garment garment, DrapeBody body, DrapeSettings settings) {
@@ -27,8 +30,8 @@ void DrapeRunner::start(Garment garment, DrapeBody body, DrapeSettings settings)
   {
     std::lock_guard lock(mutex_);
     paused_ = false;
-    frame_.reset();
   }
+  delete frame_.exchange(nullptr);
   settings.on_progress = [this](const DrapeProgress& p) { on_progress(p); };
   settings.cancelled = [this] { return cancelled_.load(); };
   watcher_.setFuture(QtConcurrent::run(
@@ -59,7 +62,10 @@ void DrapeRunner::set_paused(bool paused) {
 }
 
 void DrapeRunner::stop() {
-  cancelled_ = true;
+  {
+    std::lock_guard lock(mutex_);  // so a worker about to wait sees it
+    cancelled_ = true;
+  }
   resume_.notify_all();
 }
 
@@ -68,10 +74,9 @@ void DrapeRunner::wait() {
 }
 
 std::optional<DrapeFrame> DrapeRunner::take_frame() {
-  std::lock_guard lock(mutex_);
-  std::optional<DrapeFrame> f = std::move(frame_);
-  frame_.reset();
-  return f;
+  const std::unique_ptr<DrapeFrame> f(frame_.exchange(nullptr));
+  if (!f) return std::nullopt;
+  return std::move(*f);
 }
 
 void DrapeRunner::on_progress(const DrapeProgress& p) {
@@ -92,8 +97,9 @@ void DrapeRunner::on_progress(const DrapeProgress& p) {
     mesh.triangles = f.triangles;
     f.normals = vertex_normals(mesh);
   }
+  delete frame_.exchange(new DrapeFrame(std::move(f)));
+  if (!paused_) return;
   std::unique_lock lock(mutex_);
-  frame_ = std::move(f);
   resume_.wait(lock, [this] { return !paused_ || cancelled_; });
 }
 

@@ -2,7 +2,9 @@
 // Simulate in the 3D workspace: drape() on a worker thread, with the cloth
 // of every step handed to the GUI thread as the latest frame (the view
 // takes one when it is ready to paint, so a slow paint skips frames instead
-// of queueing them), and Pause / Resume / Stop. Pause blocks the worker
+// of queueing them) through one atomic pointer, so the GUI thread never
+// waits on the worker, not even for a lock a preempted worker holds; and
+// Pause / Resume / Stop. Pause blocks the worker
 // inside the progress callback, so the cloth keeps its state exactly.
 //
 // The run leaves one core to the GUI thread and runs at a lower scheduling
@@ -60,6 +62,8 @@ class DrapeRunner : public QObject {
   explicit DrapeRunner(QObject* parent = nullptr);
   /// Stops a run and waits for it.
   ~DrapeRunner() override;
+  DrapeRunner(const DrapeRunner&) = delete;
+  DrapeRunner& operator=(const DrapeRunner&) = delete;
 
   /// Starts drape(garment, body, settings) off the GUI thread; `finished`
   /// follows. The settings' on_progress and cancelled are the runner's.
@@ -73,7 +77,7 @@ class DrapeRunner : public QObject {
   /// Waits until the run has ended (its `finished` is still delivered).
   void wait();
 
-  /// The latest frame since the last call, if there is one.
+  /// The latest frame since the last call, if there is one. Lock-free.
   std::optional<DrapeFrame> take_frame();
 
  signals:
@@ -85,10 +89,12 @@ class DrapeRunner : public QObject {
   QThreadPool pool_;  // the run's own thread, so lowering its priority touches no other work
   QFutureWatcher<DrapeOutcome> watcher_;
   std::atomic<bool> cancelled_{false};
-  std::mutex mutex_;  // guards paused_ waits and frame_
+  std::mutex mutex_;  // guards the waits of a pause
   std::condition_variable resume_;
-  bool paused_ = false;
-  std::optional<DrapeFrame> frame_;
+  std::atomic<bool> paused_{false};
+  // The newest frame not taken yet (owned; null: none). The worker swaps
+  // a new one in and frees the one it replaces; the GUI swaps in null.
+  std::atomic<DrapeFrame*> frame_{nullptr};
 };
 
 }  // namespace toile::studio

@@ -6,15 +6,14 @@
 #include <map>
 
 #include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QOpenGLFunctions>
 #include <QPainter>
-#include <QSurfaceFormat>
 #include <QWheelEvent>
 
+#include "studio/low_priority.hpp"
 #include "studio/theme.hpp"
 #include "toile/drape/fit_map.hpp"
 #include "toile/error.hpp"
+#include "toile/render/offscreen.hpp"
 
 namespace toile::studio {
 namespace {
@@ -73,6 +72,56 @@ render::SceneMesh clustered(const render::SceneMesh& mesh, float cell) {
 // keeps its shape under the cloth.
 constexpr float kLiveBodyCellM = 0.02f;
 
+// The garment's look while a simulation moves it (the result's look is the
+// caller's): cloth, matte, two-sided.
+render::SceneMesh live_garment_mesh(const std::vector<std::array<int, 3>>& triangles) {
+  render::SceneMesh m;
+  m.base_color = Eigen::Vector3f(0.05f, 0.22f, 0.30f);
+  m.two_sided = true;
+  m.shininess = 8.0f;
+  m.specular = 0.05f;
+  m.indices.reserve(3 * triangles.size());
+  for (const auto& t : triangles)
+    for (int v : t) m.indices.push_back(static_cast<std::uint32_t>(v));
+  return m;
+}
+
+// Moves the scene's garment (index 1) to `frame`; a new topology (the first
+// frame, or the pieces merged) replaces the mesh. Returns whether the scene
+// must be uploaded again (else only the garment's vertices).
+bool apply_frame(render::Scene& scene, std::vector<std::array<int, 3>>& triangles,
+                 const GarmentFrame& frame) {
+  if (scene.meshes.empty() || frame.positions.empty() ||
+      frame.normals.size() != frame.positions.size())
+    return false;
+  const bool same = scene.meshes.size() == 2 && frame.triangles == triangles &&
+                    scene.meshes[1].positions.size() == 3 * frame.positions.size();
+  if (!same) {
+    scene.meshes.resize(2);
+    scene.meshes[1] = live_garment_mesh(frame.triangles);
+    triangles = frame.triangles;
+  }
+  render::SceneMesh& g = scene.meshes[1];
+  g.positions.resize(3 * frame.positions.size());
+  g.normals.resize(3 * frame.positions.size());
+  for (std::size_t i = 0; i < frame.positions.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      g.positions[3 * i + k] = static_cast<float>(frame.positions[i][k]);
+      g.normals[3 * i + k] = static_cast<float>(frame.normals[i][k]);
+    }
+  }
+  return !same;
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+const Eigen::Vector3f kBackground(0.085f, 0.088f, 0.095f);
+
+constexpr int kRenderNice = 5;
+
 }  // namespace
 
 // The fit map's colour ramp from compression to stretch, labelled in
@@ -111,105 +160,203 @@ class FitMapLegend : public QWidget {
   }
 };
 
-FittingView::FittingView(QWidget* parent) : QOpenGLWidget(parent) {
-  QSurfaceFormat format;
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  // No multisampling: on a software renderer (Mesa's llvmpipe) 4× MSAA
-  // made a frame of the live view four times slower (176 against 40 ms at
-  // 1280 × 800 on a loaded 2-core machine), too slow to follow the cloth.
-  setFormat(format);
+FittingView::FittingView(QWidget* parent) : QWidget(parent) {
+  // Every pixel is the picture's: no background to paint under it.
+  setAttribute(Qt::WA_OpaquePaintEvent);
   setMinimumSize(320, 240);
   setFocusPolicy(Qt::StrongFocus);
   legend_ = new FitMapLegend(this);
   legend_->hide();
-  scene_.background = Eigen::Vector3f(0.085f, 0.088f, 0.095f);
+  // As often as the frame timer of a run: a picture waits at most this long.
+  poll_.setInterval(15);
+  connect(&poll_, &QTimer::timeout, this, &FittingView::take_picture);
   set_view(render::View::three_quarter);
+  thread_ = std::thread([this] { render_loop(); });
 }
 
 FittingView::~FittingView() {
-  // QOpenGLWidget's destructor destroys the context after this one has run:
-  // its aboutToBeDestroyed must not call back into a FittingView that is
-  // gone (UBSan), so the connection goes first.
-  if (context()) disconnect(context(), nullptr, this, nullptr);
-  release_gl();
+  quit_ = true;
+  ++posted_;
+  posted_.notify_all();
+  thread_.join();
+  delete pending_.exchange(nullptr);
+  delete picture_.exchange(nullptr);
 }
 
-void FittingView::release_gl() {
-  if (!renderer_) return;
-  // The renderer frees its GL objects: its context must be current.
-  makeCurrent();
-  renderer_.reset();
-  live_fbo_.reset();
-  doneCurrent();
+// ---- the render thread ------------------------------------------------------
+
+void FittingView::render_loop() {
+  // The context and the renderer live and die on this thread. No
+  // multisampling: on a software renderer (Mesa's llvmpipe) 4× MSAA made a
+  // frame four times slower (176 against 40 ms at 1280 × 800 on a loaded
+  // 2-core machine), too slow to follow the cloth.
+  //
+  // Below the GUI thread and the display server, which answer the user:
+  // Mesa's rasterizer threads, started with the context, inherit it.
+  lower_thread_priority(kRenderNice);
+  std::unique_ptr<render::OffscreenRenderer> renderer;
+  QString error;
+  try {
+    renderer = std::make_unique<render::OffscreenRenderer>(1);
+  } catch (const std::exception& e) {
+    error = QString::fromUtf8(e.what());
+  }
+  render::Scene scene;  // as uploaded
+  std::vector<std::array<int, 3>> frame_triangles;
+  for (;;) {
+    const std::uint64_t seen = posted_.load();
+    if (quit_) return;
+    const std::unique_ptr<Request> taken(pending_.exchange(nullptr));
+    if (!taken) {
+      posted_.wait(seen);  // until the next request (or quit)
+      continue;
+    }
+    Request& r = *taken;
+    Picture out;
+    out.serial = r.serial;
+    if (renderer && r.width >= 1 && r.height >= 1) {
+      try {
+        const auto start = std::chrono::steady_clock::now();
+        bool upload = false;
+        if (r.scene) {
+          std::vector<render::SceneMesh> kept;
+          if (r.keep_garment && scene.meshes.size() > 1)
+            kept.assign(std::make_move_iterator(scene.meshes.begin() + 1),
+                        std::make_move_iterator(scene.meshes.end()));
+          scene = *r.scene;
+          if (!kept.empty() && !scene.meshes.empty()) {
+            scene.meshes.resize(1);
+            for (render::SceneMesh& m : kept) scene.meshes.push_back(std::move(m));
+          } else {
+            frame_triangles.clear();
+          }
+          upload = true;
+        }
+        if (r.frame) {
+          if (apply_frame(scene, frame_triangles, *r.frame)) {
+            upload = true;
+          } else if (!upload && scene.meshes.size() > 1) {
+            renderer->update_vertices(1, scene.meshes[1].positions, scene.meshes[1].normals);
+          }
+        }
+        if (upload) renderer->set_scene(scene);
+        const render::RenderImage img = renderer->render(r.camera, r.width, r.height);
+        out.image = QImage(img.rgba.data(), img.width, img.height, 4 * img.width,
+                           QImage::Format_RGBA8888)
+                        .convertToFormat(QImage::Format_RGB32);  // a copy, as painted
+        const double ms = ms_since(start);
+        std::atomic<double>& longest = upload ? longest_upload_ms_ : longest_paint_ms_;
+        if (ms > longest.load()) longest.store(ms);
+      } catch (const std::exception& e) {
+        error = QString::fromUtf8(e.what());
+      }
+    }
+    if (!out.image.isNull()) delete picture_.exchange(new Picture(std::move(out)));
+    drawn_serial_ = r.serial;
+    if (!error.isEmpty() && !has_error_) {
+      error_ = error;
+      has_error_ = true;  // shown by the GUI's poll, once
+    }
+    // Without a context nothing draws, but requests are still answered.
+    error.clear();
+  }
+}
+
+// ---- the GUI thread ---------------------------------------------------------
+
+void FittingView::request(bool scene, std::optional<GarmentFrame> frame) {
+  Request r;
+  r.serial = ++serial_;
+  if (scene) {
+    auto s = std::make_shared<render::Scene>();
+    s->background = kBackground;
+    if (!body_.positions.empty()) {
+      s->meshes.push_back(live_ ? live_body_ : body_);
+      if (!live_garment_)
+        for (const render::SceneMesh& g : garment_) s->meshes.push_back(g);
+    }
+    r.keep_garment = live_garment_;
+    r.scene = std::move(s);
+  }
+  r.frame = std::move(frame);
+  r.camera = camera();
+  const double dpr = devicePixelRatioF();
+  r.width = static_cast<int>(std::lround(width() * dpr));
+  r.height = static_cast<int>(std::lround(height() * dpr));
+  if (live_ && r.width >= 4 && r.height >= 4) {
+    r.width /= 2;
+    r.height /= 2;
+  }
+  // What the render thread has not taken yet: a scene still has to be
+  // uploaded, and a frame applied unless a newer scene replaces it. Only
+  // this thread puts requests in, so after taking the old one out the slot
+  // stays empty until the merged one goes in.
+  if (const std::unique_ptr<Request> old(pending_.exchange(nullptr)); old) {
+    if (!r.scene) {
+      r.scene = std::move(old->scene);
+      r.keep_garment = old->keep_garment;
+      if (!r.frame) r.frame = std::move(old->frame);
+    }
+  }
+  delete pending_.exchange(new Request(std::move(r)));
+  ++posted_;
+  posted_.notify_one();
+  if (!poll_.isActive()) poll_.start();
+}
+
+void FittingView::take_picture() {
+  if (has_error_ && !failed_) {
+    failed_ = true;
+    emit render_error(error_);
+  }
+  const std::uint64_t drawn = drawn_serial_.load();
+  if (const std::unique_ptr<Picture> p(picture_.exchange(nullptr)); p) {
+    image_ = std::move(p->image);
+    shown_serial_ = p->serial;
+    ++frames_;
+    update();
+  }
+  // Every request drawn and its picture taken: nothing more to wait for.
+  if (drawn >= serial_ && !picture_.load()) poll_.stop();
+}
+
+void FittingView::wait_drawn() {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (drawn_serial_.load() < serial_ && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  take_picture();
 }
 
 void FittingView::set_body(render::SceneMesh body) {
   body_ = std::move(body);
   live_body_ = clustered(body_, kLiveBodyCellM);
-  if (scene_.meshes.empty()) {
-    scene_.meshes.push_back(live_ ? live_body_ : body_);
-  } else {
-    scene_.meshes[0] = live_ ? live_body_ : body_;
-  }
   frame_box_.setEmpty();
-  const std::vector<float>& p = scene_.meshes[0].positions;
+  const std::vector<float>& p = body_.positions;
   for (std::size_t i = 0; i + 2 < p.size(); i += 3)
     frame_box_.extend(Eigen::Vector3d(p[i], p[i + 1], p[i + 2]));
-  scene_dirty_ = true;
-  update();
+  request(true);
 }
 
-void FittingView::set_garment(render::SceneMesh garment) {
-  if (scene_.meshes.empty()) return;
-  scene_.meshes.resize(2);
-  scene_.meshes[1] = std::move(garment);
-  frame_triangles_.clear();
-  scene_dirty_ = true;
-  update();
+void FittingView::set_garment(std::vector<render::SceneMesh> garment) {
+  if (body_.positions.empty()) return;
+  garment_ = std::move(garment);
+  has_garment_ = !garment_.empty();
+  live_garment_ = false;
+  request(true);
 }
 
 void FittingView::clear_garment() {
-  if (scene_.meshes.size() > 1) scene_.meshes.resize(1);
-  frame_triangles_.clear();
-  scene_dirty_ = true;
-  update();
+  garment_.clear();
+  has_garment_ = live_garment_ = false;
+  request(true);
 }
 
-void FittingView::show_frame(const std::vector<Eigen::Vector3d>& positions,
-                             const std::vector<Eigen::Vector3d>& normals,
-                             const std::vector<std::array<int, 3>>& triangles) {
-  if (scene_.meshes.empty() || positions.empty() || normals.size() != positions.size()) return;
-  render::SceneMesh* g = scene_.meshes.size() > 1 ? &scene_.meshes[1] : nullptr;
-  const bool same =
-      g && triangles == frame_triangles_ && g->positions.size() == 3 * positions.size();
-  if (!same) {
-    // New topology (the first frame, or the pieces merged): a new mesh.
-    render::SceneMesh m;
-    m.base_color = Eigen::Vector3f(0.05f, 0.22f, 0.30f);
-    m.two_sided = true;
-    m.shininess = 8.0f;
-    m.specular = 0.05f;
-    for (const auto& t : triangles)
-      for (int v : t) m.indices.push_back(static_cast<std::uint32_t>(v));
-    scene_.meshes.resize(2);
-    scene_.meshes[1] = std::move(m);
-    g = &scene_.meshes[1];
-    frame_triangles_ = triangles;
-    scene_dirty_ = true;
-  } else {
-    vertices_dirty_ = true;
-  }
-  g->positions.resize(3 * positions.size());
-  g->normals.resize(3 * positions.size());
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    for (int k = 0; k < 3; ++k) {
-      g->positions[3 * i + k] = static_cast<float>(positions[i][k]);
-      g->normals[3 * i + k] = static_cast<float>(normals[i][k]);
-    }
-  }
-  update();
+void FittingView::show_frame(GarmentFrame frame) {
+  if (body_.positions.empty() || frame.positions.empty() ||
+      frame.normals.size() != frame.positions.size())
+    return;
+  has_garment_ = live_garment_ = true;
+  request(false, std::move(frame));
 }
 
 void FittingView::set_view(render::View view) {
@@ -218,36 +365,33 @@ void FittingView::set_view(render::View view) {
   elevation_ = a.elevation_degrees;
   zoom_ = 1.0;
   pan_.setZero();
-  update();
+  request(false);
 }
 
 void FittingView::orbit(double azimuth_degrees, double elevation_degrees) {
   azimuth_ = std::remainder(azimuth_degrees, 360.0);
   elevation_ = std::clamp(elevation_degrees, -85.0, 85.0);
-  update();
+  request(false);
 }
 
 void FittingView::set_zoom(double zoom) {
   zoom_ = std::clamp(zoom, 0.08, 4.0);
-  update();
+  request(false);
 }
 
 void FittingView::set_live(bool live) {
   if (live == live_) return;
   live_ = live;
-  if (!scene_.meshes.empty()) {
-    scene_.meshes[0] = live ? live_body_ : body_;
-    scene_dirty_ = true;
-  }
-  update();
+  request(true);
 }
 
 void FittingView::set_legend_visible(bool visible) {
   legend_->setVisible(visible);
-  resizeGL(width(), height());
+  legend_->move((width() - legend_->width()) / 2, height() - legend_->height() - 18);
 }
 
 QImage FittingView::snapshot() {
+  wait_drawn();
   return grab().toImage();
 }
 
@@ -263,67 +407,21 @@ render::Camera FittingView::camera() const {
   return c;
 }
 
-void FittingView::initializeGL() {
-  try {
-    renderer_ = std::make_unique<render::SceneRenderer>();
-  } catch (const std::exception& e) {
-    failed_ = true;
-    emit render_error(QString::fromUtf8(e.what()));
-  }
-  // The context goes with the widget's window: free the GL objects first.
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { release_gl(); });
-  scene_dirty_ = true;
-}
-
-void FittingView::paintGL() {
-  if (!renderer_) return;
+void FittingView::paintEvent(QPaintEvent*) {
   const auto start = std::chrono::steady_clock::now();
-  const double dpr = devicePixelRatioF();
-  const int w = static_cast<int>(std::lround(width() * dpr));
-  const int h = static_cast<int>(std::lround(height() * dpr));
-  try {
-    const bool upload = scene_dirty_;
-    if (scene_dirty_) {
-      renderer_->set_scene(scene_);
-    } else if (vertices_dirty_) {
-      renderer_->update_vertices(1, scene_.meshes[1].positions, scene_.meshes[1].normals);
-    }
-    scene_dirty_ = vertices_dirty_ = false;
-    if (live_ && w >= 4 && h >= 4) {
-      const QSize half(w / 2, h / 2);
-      if (!live_fbo_ || live_fbo_->size() != half)
-        live_fbo_ =
-            std::make_unique<QOpenGLFramebufferObject>(half, QOpenGLFramebufferObject::Depth);
-      live_fbo_->bind();
-      renderer_->draw(camera(), half.width(), half.height());
-      // Into the widget's own framebuffer (the context's default here).
-      QOpenGLFramebufferObject::blitFramebuffer(nullptr, QRect(0, 0, w, h), live_fbo_.get(),
-                                                QRect(QPoint(0, 0), half), GL_COLOR_BUFFER_BIT,
-                                                GL_LINEAR);
-    } else {
-      renderer_->draw(camera(), w, h);
-    }
-    // glFinish: the time of the drawing itself, not of queueing it.
-    context()->functions()->glFinish();
-    ++frames_;
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (upload)
-      longest_upload_ms_ = std::max(longest_upload_ms_, ms);
-    else
-      longest_paint_ms_ = std::max(longest_paint_ms_, ms);
-  } catch (const std::exception& e) {
-    // Shown once; the next edit of the scene tries again.
-    scene_dirty_ = false;
-    if (!failed_) emit render_error(QString::fromUtf8(e.what()));
-    failed_ = true;
+  QPainter p(this);
+  if (image_.isNull()) {
+    p.fillRect(rect(), QColor::fromRgbF(0.32f, 0.33f, 0.34f));
+  } else {
+    // A live picture has half the pixels: scaled up, fast; at rest 1:1.
+    p.drawImage(QRectF(rect()), image_);
   }
+  longest_gui_paint_ms_ = std::max(longest_gui_paint_ms_, ms_since(start));
 }
 
-void FittingView::resizeGL(int w, int h) {
-  const double dpr = devicePixelRatioF();
-  const int lw = static_cast<int>(w / dpr), lh = static_cast<int>(h / dpr);
-  legend_->move((lw - legend_->width()) / 2, lh - legend_->height() - 18);
+void FittingView::resizeEvent(QResizeEvent*) {
+  legend_->move((width() - legend_->width()) / 2, height() - legend_->height() - 18);
+  request(false);
 }
 
 void FittingView::mousePressEvent(QMouseEvent* event) {
@@ -345,7 +443,7 @@ void FittingView::mouseMoveEvent(QMouseEvent* event) {
                                     std::tan(c.fov_y_degrees * M_PI / 360.0) /
                                     std::max(1, height());
     pan_ += metres_per_pixel * (-d.x() * right + d.y() * up);
-    update();
+    request(false);
   }
 }
 

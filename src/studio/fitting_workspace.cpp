@@ -15,7 +15,6 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
-#include <opencv2/imgproc.hpp>
 
 #include "studio/fitting_view.hpp"
 #include "studio/theme.hpp"
@@ -120,6 +119,33 @@ void FittingWorkspace::build_ui() {
   connect(fabric_box_, &QComboBox::activated, this,
           [this] { set_fabric(fabric_box_->currentText().toStdString()); });
   garment_form->addRow(tr("Fabric"), fabric_box_);
+  // A piece's own fabric.
+  piece_box_ = new QComboBox;
+  piece_box_->setObjectName("piece");
+  piece_fabric_box_ = new QComboBox;
+  piece_fabric_box_->setObjectName("piece-fabric");
+  piece_fabric_box_->addItem(tr("the garment's"), QString());
+  for (const FabricProperties& f : fabric_presets())
+    piece_fabric_box_->addItem(QString::fromStdString(f.name), QString::fromStdString(f.name));
+  connect(piece_box_, &QComboBox::currentIndexChanged, this, [this] {
+    const std::string piece = piece_box_->currentText().toStdString();
+    const auto it = piece_fabrics_.find(piece);
+    const QSignalBlocker block(piece_fabric_box_);
+    piece_fabric_box_->setCurrentIndex(
+        std::max(0, it == piece_fabrics_.end()
+                        ? 0
+                        : piece_fabric_box_->findData(QString::fromStdString(it->second))));
+  });
+  connect(piece_fabric_box_, &QComboBox::activated, this, [this] {
+    set_piece_fabric(piece_box_->currentText().toStdString(),
+                     piece_fabric_box_->currentData().toString().toStdString());
+  });
+  garment_form->addRow(tr("Piece"), piece_box_);
+  garment_form->addRow(tr("Its fabric"), piece_fabric_box_);
+  physics_label_ = new QLabel;
+  physics_label_->setObjectName("muted");
+  physics_label_->setWordWrap(true);
+  garment_form->addRow(physics_label_);
   side->addWidget(garment_group);
 
   auto* sim_group = new QGroupBox(tr("Simulation"));
@@ -234,9 +260,8 @@ void FittingWorkspace::update_buttons() {
   pause_->setEnabled(running && running_stage_ == DrapeStage::kDraped);
   stop_->setEnabled(running && running_stage_ == DrapeStage::kDraped);
   reset_->setEnabled(ready && !running);
-  avatar_box_->setEnabled(!running);
-  garment_box_->setEnabled(!running);
-  fabric_box_->setEnabled(!running);
+  for (QComboBox* b : {avatar_box_, garment_box_, fabric_box_, piece_box_, piece_fabric_box_})
+    b->setEnabled(!running);
   if (!running && pause_->isChecked()) {
     const QSignalBlocker block(pause_);
     pause_->setChecked(false);
@@ -313,17 +338,21 @@ void FittingWorkspace::set_sample(const std::string& name) {
     return;
   }
   sample_ = name;
-  texture_.reset();
+  from_pattern_ = false;
+  textures_.clear();
+  piece_fabrics_.clear();
   const int i = garment_box_->findData(QString::fromStdString(name));
   if (i >= 0) garment_box_->setCurrentIndex(i);
   reset();
 }
 
 void FittingWorkspace::set_garment(const Garment& garment, const QString& label,
-                                   std::optional<GarmentTexture> texture) {
+                                   PieceTextures textures, PieceFabrics fabrics) {
   garment_ = garment;
   sample_.clear();
-  texture_ = std::move(texture);
+  from_pattern_ = false;
+  textures_ = std::move(textures);
+  piece_fabrics_ = std::move(fabrics);
   int i = garment_box_->findData(QString());
   if (i < 0) {
     garment_box_->addItem(label, QString());
@@ -355,6 +384,46 @@ void FittingWorkspace::open_garment(const std::string& file_or_sample) {
 void FittingWorkspace::set_fabric(const std::string& preset) {
   fabric_ = preset;
   fabric_box_->setCurrentText(QString::fromStdString(preset));
+  refresh_pieces();
+}
+
+void FittingWorkspace::set_piece_fabric(const std::string& piece, const std::string& preset) {
+  if (!garment_.find_piece(piece)) return;
+  if (preset.empty()) {
+    piece_fabrics_.erase(piece);
+  } else {
+    try {
+      fabric_preset(preset);
+    } catch (const InputError& e) {
+      emit error(tr("Fabric"), QString::fromUtf8(e.what()));
+      return;
+    }
+    piece_fabrics_[piece] = preset;
+  }
+  refresh_pieces();
+  if (!runner_.running()) show_result();
+  emit piece_fabrics_changed(piece_fabrics_);
+}
+
+std::string FittingWorkspace::physics_fabric() const {
+  return dominant_fabric(garment_, piece_fabrics_, fabric_);
+}
+
+void FittingWorkspace::refresh_pieces() {
+  const QString current = piece_box_->currentText();
+  {
+    const QSignalBlocker block(piece_box_);
+    piece_box_->clear();
+    for (const Piece& p : garment_.pieces) piece_box_->addItem(QString::fromStdString(p.name));
+    piece_box_->setCurrentIndex(std::max(0, piece_box_->findText(current)));
+  }
+  emit piece_box_->currentIndexChanged(piece_box_->currentIndex());
+  bool own = false;
+  for (const Piece& p : garment_.pieces) own |= piece_fabrics_.count(p.name) > 0;
+  physics_label_->setText(
+      own ? tr("Simulated as %1: the largest piece's fabric (the solver takes one per garment)")
+                .arg(QString::fromStdString(physics_fabric()))
+          : QString());
 }
 
 // ---- simulation ------------------------------------------------------------
@@ -369,6 +438,7 @@ void FittingWorkspace::simulate() {
 }
 
 void FittingWorkspace::reset() {
+  refresh_pieces();
   if (!body_ || body_jobs_ > 0 || runner_.running()) return;
   start_run(DrapeStage::kArranged);
 }
@@ -376,7 +446,7 @@ void FittingWorkspace::reset() {
 void FittingWorkspace::start_run(DrapeStage stage) {
   DrapeSettings settings;
   try {
-    settings.fabric = fabric_preset(fabric_);
+    settings.fabric = fabric_preset(physics_fabric());
   } catch (const InputError& e) {
     emit error(tr("Fabric"), QString::fromUtf8(e.what()));
     return;
@@ -408,7 +478,8 @@ void FittingWorkspace::stop() {
 void FittingWorkspace::on_tick() {
   std::optional<DrapeFrame> f = runner_.take_frame();
   if (!f) return;
-  view_->show_frame(f->positions, f->normals, f->triangles);
+  view_->show_frame(
+      GarmentFrame{std::move(f->positions), std::move(f->normals), std::move(f->triangles)});
   phase_label_->setText(QString("%1 · step %2").arg(phase_text(f->phase)).arg(f->step));
   gap_label_->setText(f->phase == "sewing" ? QString("%1 mm").arg(1e3 * f->seam_gap, 0, 'f', 1)
                                            : tr("sewn"));
@@ -477,26 +548,34 @@ void FittingWorkspace::on_finished(const DrapeOutcome& outcome) {
 void FittingWorkspace::show_result() {
   if (!result_) return;
   const NamedMesh& named = result_mesh_;
-  render::SceneMesh g = scene_mesh(named);
+  render::SceneMesh whole = scene_mesh(named);
   const bool fit_map = fit_map_ && running_stage_ == DrapeStage::kDraped;
-  if (fit_map) {
-    paint_fit_map(g, strain_, particle_of_vertex_);
-  } else if (texture_ && !texture_->bgr.empty() && texture_->width_cm > 0 &&
-             texture_->height_cm > 0) {
-    // The garment's uvs are metres of fabric; the texture repeats every
-    // uv unit, so scale them to repeat it at its real size.
-    cv::Mat rgba;
-    cv::cvtColor(texture_->bgr, rgba, cv::COLOR_BGR2RGBA);
-    g.texture.width = rgba.cols;
-    g.texture.height = rgba.rows;
-    g.texture.rgba.assign(rgba.datastart, rgba.dataend);
-    g.base_color = Eigen::Vector3f::Ones();
-    for (const Eigen::Vector2d& uv : named.mesh.uvs) {
-      g.uvs.push_back(static_cast<float>(100.0 * uv.x() / texture_->width_cm));
-      g.uvs.push_back(static_cast<float>(100.0 * uv.y() / texture_->height_cm));
+  if (fit_map) paint_fit_map(whole, strain_, particle_of_vertex_);
+  // One mesh per piece, each wearing its own fabric: a photo piece its
+  // region's image, a piece with a fabric of its own that preset's swatch,
+  // any other the garment's shaded colour (or all the fit map).
+  const ClothModel& cloth = result_->cloth;
+  std::vector<int> piece_of_vertex(particle_of_vertex_.size(), 0);
+  for (std::size_t v = 0; v < particle_of_vertex_.size(); ++v)
+    piece_of_vertex[v] = cloth.piece.at(static_cast<std::size_t>(particle_of_vertex_[v]));
+  const int pieces = std::max(1, static_cast<int>(garment_.pieces.size()));
+  std::vector<std::vector<Eigen::Vector2d>> uvs;
+  std::vector<render::SceneMesh> meshes =
+      split_by_piece(whole, piece_of_vertex, pieces, named.mesh.uvs, &uvs);
+  std::vector<render::SceneMesh> shown;
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    if (meshes[i].indices.empty()) continue;
+    if (!fit_map && i < garment_.pieces.size()) {
+      const std::string& name = garment_.pieces[i].name;
+      if (const auto f = piece_fabrics_.find(name); f != piece_fabrics_.end()) {
+        apply_texture(meshes[i], preset_swatch(f->second), uvs[i]);
+      } else if (const auto t = textures_.find(name); t != textures_.end()) {
+        apply_texture(meshes[i], t->second, uvs[i]);
+      }
     }
+    shown.push_back(std::move(meshes[i]));
   }
-  view_->set_garment(std::move(g));
+  view_->set_garment(std::move(shown));
   view_->set_legend_visible(fit_map);
 }
 

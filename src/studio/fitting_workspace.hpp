@@ -17,6 +17,7 @@
 #include <opencv2/core.hpp>
 
 #include "studio/drape_runner.hpp"
+#include "studio/piece_fabrics.hpp"
 #include "toile/drape/body.hpp"
 #include "toile/drape/drape.hpp"
 #include "toile/pattern/garment.hpp"
@@ -31,13 +32,6 @@ class QAction;
 namespace toile::studio {
 
 class FittingView;
-
-/// A fabric image the garment wears (from a mapping document's region),
-/// and the real size of the image (cm) so it repeats at its true scale.
-struct GarmentTexture {
-  cv::Mat bgr;
-  double width_cm = 0.0, height_cm = 0.0;
-};
 
 class FittingWorkspace : public QWidget {
   Q_OBJECT
@@ -56,12 +50,26 @@ class FittingWorkspace : public QWidget {
   /// A built-in sample (sample_garment_names()), drafted to the body.
   void set_sample(const std::string& name);
   /// A garment of a pattern file or of the pattern workspace, with the
-  /// fabric its pieces wear in the view (none: the shaded garment colour).
-  void set_garment(const Garment& garment, const QString& label,
-                   std::optional<GarmentTexture> texture = std::nullopt);
+  /// fabric images its pieces wear in the view (photo pieces) and the
+  /// fabric preset of each piece that has its own.
+  void set_garment(const Garment& garment, const QString& label, PieceTextures textures = {},
+                   PieceFabrics fabrics = {});
   /// The first garment of a pattern file (load_pattern_file), or a sample's name.
   void open_garment(const std::string& file_or_sample);
+  /// The garment's fabric: what every piece without one of its own wears.
   void set_fabric(const std::string& preset);
+  /// A piece's own fabric preset (empty: the garment's again). Shown at
+  /// once: the piece wears the preset's swatch; the simulation uses the
+  /// largest piece's fabric (dominant_fabric).
+  void set_piece_fabric(const std::string& piece, const std::string& preset);
+  const PieceFabrics& piece_fabrics() const { return piece_fabrics_; }
+  /// Whether the garment is the pattern workspace's (Drape), which then
+  /// keeps the pieces' fabrics chosen here; set_garment, set_sample and
+  /// open_garment clear it.
+  void mark_from_pattern() { from_pattern_ = true; }
+  bool garment_from_pattern() const { return from_pattern_; }
+  /// The fabric the next simulation drapes in.
+  std::string physics_fabric() const;
 
   /// Starts draping (once the body is ready: it waits for one being made).
   void simulate();
@@ -86,6 +94,8 @@ class FittingWorkspace : public QWidget {
   /// A line for the status bar (progress, seam gap).
   void status(const QString& text);
   void error(const QString& title, const QString& text);
+  /// A piece's fabric was chosen here (the pattern keeps it).
+  void piece_fabrics_changed(const toile::studio::PieceFabrics& fabrics);
 
  private:
   void build_ui();
@@ -104,7 +114,11 @@ class FittingWorkspace : public QWidget {
                                  const ClothModel&));
 
   FittingView* view_ = nullptr;
-  QComboBox *avatar_box_ = nullptr, *garment_box_ = nullptr, *fabric_box_ = nullptr;
+  void refresh_pieces();
+
+  QComboBox *avatar_box_ = nullptr, *garment_box_ = nullptr, *fabric_box_ = nullptr,
+            *piece_box_ = nullptr, *piece_fabric_box_ = nullptr;
+  QLabel* physics_label_ = nullptr;
   QLabel *body_label_ = nullptr, *phase_label_ = nullptr, *gap_label_ = nullptr,
          *report_label_ = nullptr;
   QProgressBar* progress_ = nullptr;
@@ -117,8 +131,10 @@ class FittingWorkspace : public QWidget {
   std::optional<DrapeBody> body_;
   int body_jobs_ = 0;
   Garment garment_;
-  std::string sample_;  // non-empty: garment_ is this sample drafted to the body
-  std::optional<GarmentTexture> texture_;
+  std::string sample_;      // non-empty: garment_ is this sample drafted to the body
+  PieceTextures textures_;  // by piece name
+  PieceFabrics piece_fabrics_;
+  bool from_pattern_ = false;
   std::string fabric_ = "cotton_shirting";
   std::optional<DrapeResult> result_;
   NamedMesh result_mesh_;  // the result's garment, its particles and their strain

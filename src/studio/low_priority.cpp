@@ -15,8 +15,7 @@ namespace {
 constexpr int kNice = 10;
 
 void lower_priority() {
-  // Linux: nice is per thread.
-  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kNice);
+  lower_thread_priority(kNice);
 }
 
 // Lowers the priority of every thread that joins the arena.
@@ -30,6 +29,11 @@ class LowPriorityObserver : public tbb::task_scheduler_observer {
 };
 
 }  // namespace
+
+void lower_thread_priority(int nice) {
+  // Linux: nice is per thread.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), nice);
+}
 
 void run_at_low_priority(const std::function<void()>& work) {
   lower_priority();

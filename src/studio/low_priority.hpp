@@ -13,4 +13,10 @@ namespace toile::studio {
 /// least 1), every thread joining it lowered too.
 void run_at_low_priority(const std::function<void()>& work);
 
+/// Lowers the calling thread's scheduling priority to `nice` (Linux: per
+/// thread; threads it starts later inherit it). The 3D view's render thread
+/// runs at 5: above the simulation (10), below the GUI thread and the
+/// display server (0), which must answer within 100 ms.
+void lower_thread_priority(int nice);
+
 }  // namespace toile::studio

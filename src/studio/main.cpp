@@ -13,6 +13,8 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <QApplication>
 
@@ -36,7 +38,7 @@ int usage(const char* message) {
                "toile-studio: %s\nusage: toile-studio [DOC.xml] [--screenshot OUT.png] "
                "[--size WIDTHxHEIGHT] [--tool select|region|mesh|snap|pan]\n"
                "       toile-studio --drape PATTERN|SAMPLE [--body FILE] [--simulate] "
-               "[--screenshot OUT.png] [--size WIDTHxHEIGHT]\n"
+               "[--piece-fabric PIECE=PRESET]... [--screenshot OUT.png] [--size WIDTHxHEIGHT]\n"
                "       toile-studio --pattern PATTERN|SAMPLE [--screenshot OUT.png] "
                "[--size WIDTHxHEIGHT]\n",
                message);
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
   toile::studio::theme::apply(app);
 
   std::string document, screenshot, drape, body, pattern;
+  std::vector<std::pair<std::string, std::string>> piece_fabrics;
   bool simulate = false;
   std::optional<toile::studio::Tool> tool;
   int width = 1600, height = 1000;
@@ -59,11 +62,15 @@ int main(int argc, char** argv) {
   for (int i = 1; i < args.size(); ++i) {
     const QString a = args[i];
     if (a == "--screenshot" || a == "--size" || a == "--tool" || a == "--drape" || a == "--body" ||
-        a == "--pattern") {
+        a == "--pattern" || a == "--piece-fabric") {
       if (i + 1 >= args.size()) return usage("missing value after an option");
       const QString v = args[++i];
       if (a == "--drape") {
         drape = v.toStdString();
+      } else if (a == "--piece-fabric") {
+        const qsizetype eq = v.indexOf('=');
+        if (eq <= 0 || eq + 1 >= v.size()) return usage("--piece-fabric: expected PIECE=PRESET");
+        piece_fabrics.emplace_back(v.left(eq).toStdString(), v.mid(eq + 1).toStdString());
       } else if (a == "--pattern") {
         pattern = v.toStdString();
       } else if (a == "--body") {
@@ -96,8 +103,8 @@ int main(int argc, char** argv) {
   // A screenshot run is not a session the user recovers into.
   options.offer_recovery = screenshot.empty();
   options.modal_errors = screenshot.empty();
-  if (drape.empty() && (simulate || !body.empty()))
-    return usage("--body and --simulate go with --drape");
+  if (drape.empty() && (simulate || !body.empty() || !piece_fabrics.empty()))
+    return usage("--body, --simulate and --piece-fabric go with --drape");
   if (int(!drape.empty()) + int(!document.empty()) + int(!pattern.empty()) > 1)
     return usage("give one of a document, --drape and --pattern");
   toile::studio::MainWindow window(options);
@@ -108,6 +115,7 @@ int main(int argc, char** argv) {
     // First, so that an error opening the garment ends the screenshot run.
     if (!screenshot.empty()) window.screenshot_fitting_when_shown(screenshot, simulate);
     fitting->open_garment(drape);
+    for (const auto& [piece, preset] : piece_fabrics) fitting->set_piece_fabric(piece, preset);
     if (simulate) fitting->simulate();
     if (body.empty()) {
       fitting->set_avatar(std::string(toile::kDefaultAvatarSize));

@@ -20,6 +20,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUndoGroup>
 #include <QUndoView>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -105,8 +106,9 @@ MainWindow::MainWindow(const StudioOptions& options, QWidget* parent)
           [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   connect(pattern_, &PatternWorkspace::error, this, &MainWindow::show_error);
   connect(pattern_, &PatternWorkspace::drape_requested, this,
-          [this](const Garment& g, const std::optional<GarmentTexture>& texture) {
-            fitting()->set_garment(g, QString::fromStdString(g.name), texture);
+          [this](const Garment& g, const PieceTextures& textures, const PieceFabrics& fabrics) {
+            fitting()->set_garment(g, QString::fromStdString(g.name), textures, fabrics);
+            fitting_->mark_from_pattern();
             set_workspace(Workspace::kFitting);
             if (!fitting_->body() && !fitting_->busy())
               fitting_->set_avatar(std::string(kDefaultAvatarSize));
@@ -125,6 +127,23 @@ MainWindow::MainWindow(const StudioOptions& options, QWidget* parent)
         tr("Photo scale of '%1' (pixels per cm):").arg(QString::fromStdString(r->name)),
         r->placement.px_per_cm, 0.01, 10000, 2, &ok);
     if (ok) piece_from_selected_region(scale);
+  });
+  // The other way to the scale: two clicks on the photo and their real distance.
+  connect(pattern_, &PatternWorkspace::photo_piece_measure_requested, this, [this] {
+    if (!doc_.selected_region()) {
+      show_error(tr("Piece from photo region"),
+                 tr("Select a region in the Mapping workspace first."));
+      return;
+    }
+    set_workspace(Workspace::kMapping);
+    view_->start_measure();
+  });
+  connect(view_, &WorkView::measured, this, [this](QPointF a, QPointF b) {
+    bool ok = false;
+    const double cm = QInputDialog::getDouble(this, tr("Piece from photo region"),
+                                              tr("The real distance between the two points (cm):"),
+                                              50.0, 0.1, 10000, 1, &ok);
+    if (ok) piece_from_measured_region(a, b, cm);
   });
   setCentralWidget(stack_);
   setDockOptions(AnimatedDocks | AllowNestedDocks);
@@ -283,10 +302,16 @@ void MainWindow::build_actions() {
   file->addAction(action({}, tr("Quit"), QKeySequence::Quit, [this] { close(); }));
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  undo_ = doc_.undo_stack()->createUndoAction(this, tr("Undo"));
+  // Undo and redo act on the workspace shown: the mapping document's
+  // stack or the pattern's (the 3D workspace has none).
+  undo_group_ = new QUndoGroup(this);
+  undo_group_->addStack(doc_.undo_stack());
+  undo_group_->addStack(pattern_->undo_stack());
+  undo_group_->setActiveStack(doc_.undo_stack());
+  undo_ = undo_group_->createUndoAction(this, tr("Undo"));
   undo_->setIcon(theme::icon("undo"));
   undo_->setShortcut(QKeySequence::Undo);
-  redo_ = doc_.undo_stack()->createRedoAction(this, tr("Redo"));
+  redo_ = undo_group_->createRedoAction(this, tr("Redo"));
   redo_->setIcon(theme::icon("redo"));
   // Both conventions, whatever the platform's own: designers come from either.
   redo_->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
@@ -357,12 +382,16 @@ void MainWindow::build_actions() {
   top->addActions({new_doc, open, save, exp});
   top->addSeparator();
   top->addActions({undo_, redo_});
-  top->addSeparator();
+  // The mapping's scene tools act on its work view: shown in that workspace only.
+  mapping_actions_ = {top->addSeparator()};
   top->addActions({snap_sel, gen, reset});
-  top->addSeparator();
+  mapping_actions_.push_back(top->addSeparator());
   top->addActions({show_regions, show_meshes, original, split});
-  top->addSeparator();
+  mapping_actions_.push_back(top->addSeparator());
   top->addActions({fit, actual, zin, zout});
+  for (QAction* a :
+       {snap_sel, gen, reset, show_regions, show_meshes, original, split, fit, actual, zin, zout})
+    mapping_actions_.push_back(a);
 
   // The workspace switch, at the right end of the toolbar as in CLO3D.
   auto* spacer = new QWidget;
@@ -409,6 +438,10 @@ void MainWindow::set_workspace(Workspace w) {
   }
   workspace_ = w;
   workspace_actions_.at(w)->setChecked(true);
+  for (QAction* a : mapping_actions_) a->setVisible(w == Workspace::kMapping);
+  undo_group_->setActiveStack(w == Workspace::kMapping   ? doc_.undo_stack()
+                              : w == Workspace::kPattern ? pattern_->undo_stack()
+                                                         : nullptr);
   if (w == Workspace::kMapping) {
     for (const auto& [d, visible] : mapping_docks_) d->setVisible(visible);
     tools_bar_->show();
@@ -426,7 +459,26 @@ FittingWorkspace* MainWindow::fitting() {
   connect(fitting_, &FittingWorkspace::status, this,
           [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   connect(fitting_, &FittingWorkspace::error, this, &MainWindow::show_error);
+  // A piece's fabric chosen in 3D goes with the pattern (saved with it),
+  // when the 3D garment is the pattern workspace's.
+  connect(fitting_, &FittingWorkspace::piece_fabrics_changed, this,
+          [this](const PieceFabrics& fabrics) {
+            if (fitting_->garment_from_pattern()) pattern_->set_piece_fabrics(fabrics);
+          });
   return fitting_;
+}
+
+bool MainWindow::piece_from_measured_region(QPointF a, QPointF b, double distance_cm) {
+  double px_per_cm = 0.0;
+  try {
+    px_per_cm = scale_from_two_points(
+        cv::Point2f(static_cast<float>(a.x()), static_cast<float>(a.y())),
+        cv::Point2f(static_cast<float>(b.x()), static_cast<float>(b.y())), distance_cm);
+  } catch (const InputError& e) {
+    show_error(tr("Piece from photo region"), QString::fromUtf8(e.what()));
+    return false;
+  }
+  return piece_from_selected_region(px_per_cm);
 }
 
 bool MainWindow::piece_from_selected_region(double px_per_cm) {
@@ -820,6 +872,7 @@ void MainWindow::screenshot_fitting_when_shown(const fs::path& png, bool draped)
     const fs::path out = *screenshot_;
     screenshot_.reset();
     QTimer::singleShot(100, this, [this, out] {
+      fitting()->view()->wait_drawn();
       const QImage shot = grab().toImage();
       const bool ok = shot.save(q(out), "PNG");
       if (!ok) std::fprintf(stderr, "toile-studio: --screenshot: cannot write %s\n", out.c_str());

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <QMainWindow>
 #include <QTimer>
@@ -24,6 +25,7 @@ class QMenu;
 class QToolBar;
 class QProgressBar;
 class QStackedWidget;
+class QUndoGroup;
 
 namespace toile::studio {
 
@@ -61,9 +63,8 @@ class MainWindow : public QMainWindow {
   FabricBar* fabric_bar() { return fabric_bar_; }
   ColorBar* color_bar() { return color_bar_; }
   StyleBar* style_bar() { return style_bar_; }
-  /// The 3D workspace, made when first asked for: its QOpenGLWidget turns
-  /// the window into an OpenGL one, which platforms without GL (offscreen)
-  /// cannot show, so the mapping alone does not make it.
+  /// The 3D workspace, made when first asked for: its view starts a render
+  /// thread with an OpenGL context, which the mapping alone does not need.
   FittingWorkspace* fitting();
   PatternWorkspace* pattern() { return pattern_; }
   /// Adds a piece to the pattern workspace from the selected region of the
@@ -71,6 +72,9 @@ class MainWindow : public QMainWindow {
   /// region's fabric (or colour). Returns false (and says why) when no
   /// region is selected or it cannot be made.
   bool piece_from_selected_region(double px_per_cm);
+  /// The same at the scale of two photo points `distance_cm` apart in
+  /// reality (scale_from_two_points).
+  bool piece_from_measured_region(QPointF a, QPointF b, double distance_cm);
 
   /// Shows a workspace; the mapping's panels and tools show with it only.
   void set_workspace(Workspace w);
@@ -163,6 +167,8 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QAction *undo_ = nullptr, *redo_ = nullptr;
+  QUndoGroup* undo_group_ = nullptr;
+  std::vector<QAction*> mapping_actions_;  // the toolbar's mapping-only tools
   std::map<Tool, QAction*> tool_actions_;
   QStackedWidget* stack_ = nullptr;
   FittingWorkspace* fitting_ = nullptr;

@@ -320,7 +320,7 @@ void PatternCanvas::mousePressEvent(QMouseEvent* event) {
       }
       garment_->constraints.push_back(
           {garment_->pieces[static_cast<std::size_t>(i)].name, cm, pin_landmark_});
-      emit edited();
+      emit edited(tr("Pin"));
       break;
     }
   }
@@ -348,7 +348,7 @@ void PatternCanvas::mouseMoveEvent(QMouseEvent* event) {
 
 void PatternCanvas::mouseReleaseEvent(QMouseEvent*) {
   pan_from_.reset();
-  if (drag_from_cm_ && moved_cm_ != Vec2::Zero()) emit edited();
+  if (drag_from_cm_ && moved_cm_ != Vec2::Zero()) emit edited(tr("Move piece"));
   drag_from_cm_.reset();
 }
 
@@ -380,7 +380,7 @@ void PatternCanvas::finish_draft() {
     garment_->pieces.push_back(std::move(piece));
     draft_.clear();
     selected_ = static_cast<int>(garment_->pieces.size()) - 1;
-    emit edited();
+    emit edited(tr("Draw piece"));
     emit selection_changed(selected_);
   } catch (const InputError& e) {
     emit message(QString::fromUtf8(e.what()));
@@ -423,7 +423,7 @@ void PatternCanvas::sew_click(const QPointF& view) {
                                                        .arg(c.length_a_cm, 0, 'f', 1)
                                                        .arg(c.length_b_cm, 0, 'f', 1)
                                                  : tr("Sewn: %1 cm").arg(c.length_a_cm, 0, 'f', 1));
-  emit edited();
+  emit edited(tr("Sew"));
 }
 
 }  // namespace toile::studio

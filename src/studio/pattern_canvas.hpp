@@ -44,8 +44,9 @@ class PatternCanvas : public QWidget {
   const std::vector<std::array<int, 2>>& draft() const { return draft_; }
 
  signals:
-  /// The garment was edited (a piece drawn or moved, a seam or pin added).
-  void edited();
+  /// The garment was edited (a piece drawn or moved, a seam or pin added),
+  /// `what` naming the edit as its undo step.
+  void edited(const QString& what);
   void selection_changed(int piece);
   void message(const QString& text);
 

@@ -43,4 +43,12 @@ GarmentTexture texture_of_colour(const cv::Vec3b& bgr) {
   return {cv::Mat(1, 1, CV_8UC3, cv::Scalar(bgr[0], bgr[1], bgr[2])), 1.0, 1.0};
 }
 
+double scale_from_two_points(cv::Point2f a, cv::Point2f b, double distance_cm) {
+  if (!(distance_cm > 0) || !std::isfinite(distance_cm))
+    throw InputError("the real distance between the two points must be > 0 cm");
+  const double px = std::hypot(static_cast<double>(a.x - b.x), static_cast<double>(a.y - b.y));
+  if (!(px >= 1.0)) throw InputError("the two points must be at least a pixel apart on the photo");
+  return px / distance_cm;
+}
+
 }  // namespace toile::studio

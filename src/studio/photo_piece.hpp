@@ -23,6 +23,12 @@ namespace toile::studio {
 Piece piece_from_region(const Polygon& outline, double px_per_cm, const std::string& name,
                         double tolerance_cm = 0.5);
 
+/// The photo's scale (px per cm) from two points on it (photo pixels) that
+/// are `distance_cm` apart in reality: the designer clicks the ends of a
+/// length they know (a hem's width, a ruler in the shot). InputError for a
+/// distance ≤ 0 or not finite, or points less than a pixel apart.
+double scale_from_two_points(cv::Point2f a, cv::Point2f b, double distance_cm);
+
 /// The fabric a piece made from a region wears: the fabric image at its
 /// real size.
 GarmentTexture texture_of_fabric(const FabricImage& fabric);

@@ -234,6 +234,15 @@ void WorkView::drawForeground(QPainter* painter, const QRectF&) {
   auto v = [&](cv::Point2f p) { return to_view.map(qt(p)); };
   auto vpoly = [&](const Polygon& poly) { return to_view.map(qt(poly)); };
 
+  // A measure's points and the line between them.
+  if (!measure_.empty()) {
+    painter->setPen(QPen(theme::kAccent, 2.0));
+    if (measure_.size() == 2) painter->drawLine(v(measure_[0]), v(measure_[1]));
+    painter->setBrush(Qt::white);
+    for (const cv::Point2f& m : measure_) painter->drawEllipse(v(m), 4.0, 4.0);
+    painter->setBrush(Qt::NoBrush);
+  }
+
   if (show_regions_ || tool_ == Tool::kSelect || tool_ == Tool::kRegion) {
     for (std::size_t i = 0; i < d.regions.size(); ++i) {
       const RegionShape& s = d.regions[i].shape;
@@ -373,9 +382,25 @@ void WorkView::drawForeground(QPainter* painter, const QRectF&) {
 
 // ---- input --------------------------------------------------------------
 
+void WorkView::start_measure() {
+  measuring_ = true;
+  measure_.clear();
+  emit message(tr("Click the two ends of a length you know on the photo (Esc cancels)"));
+  viewport()->update();
+}
+
 void WorkView::mousePressEvent(QMouseEvent* event) {
   const cv::Point2f p = to_photo(event->position().toPoint());
   press_ = p;
+  if (measuring_ && event->button() == Qt::LeftButton) {
+    measure_.push_back(p);
+    viewport()->update();
+    if (measure_.size() == 2) {
+      measuring_ = false;
+      emit measured(qt(measure_[0]), qt(measure_[1]));
+    }
+    return;
+  }
   if (event->button() == Qt::MiddleButton || (space_held_ && event->button() == Qt::LeftButton)) {
     drag_ = Drag::kPan;
     pan_origin_ = event->position().toPoint();
@@ -626,6 +651,8 @@ void WorkView::keyPressEvent(QKeyEvent* event) {
     case Qt::Key_Escape:
       draft_.clear();
       selected_points_.clear();
+      measuring_ = false;
+      measure_.clear();
       break;
     case Qt::Key_Backspace:
       if (!draft_.empty()) {

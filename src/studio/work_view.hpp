@@ -58,6 +58,10 @@ class WorkView : public QGraphicsView {
   const std::vector<int>& selected_points() const { return selected_points_; }
   /// Whether the last mesh drag was stopped short by a fold-over.
   bool last_drag_refused() const { return refused_; }
+  /// Measuring: the next two left clicks on the photo are the ends of a
+  /// known length (measured follows); Esc cancels.
+  void start_measure();
+  bool measuring() const { return measuring_; }
 
  signals:
   /// The document as it is being dragged: render a preview of it.
@@ -67,6 +71,8 @@ class WorkView : public QGraphicsView {
   void message(const QString& text);
   /// The snap tool's rectangle, photo pixels.
   void snap_requested(const QRectF& rect);
+  /// The two points of a measure (photo pixels).
+  void measured(QPointF a, QPointF b);
 
  protected:
   void drawBackground(QPainter* painter, const QRectF& rect) override;
@@ -124,6 +130,8 @@ class WorkView : public QGraphicsView {
   cv::Point2f refused_at_{0, 0};
   QRectF band_;  // rubber band or snap rectangle, photo pixels
   bool space_held_ = false;
+  bool measuring_ = false;
+  std::vector<cv::Point2f> measure_;  // the points clicked so far
 };
 
 }  // namespace toile::studio

@@ -1,5 +1,6 @@
 // The 3D fitting workspace under QTest on a real X server (xvfb-run, the
-// xcb platform: QOpenGLWidget needs GL): the sample dress is simulated to
+// xcb platform, as a user's desktop; the view renders with EGL on its own
+// thread): the sample dress is simulated to
 // rest on the avatar in the view while a 15 ms timer counts how long the
 // event loop went without it (the GUI stayed responsive); the view's
 // picture shows the garment on the body; the view buttons and the mouse
@@ -9,10 +10,12 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <vector>
 
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QToolBar>
 #include <QtTest/QtTest>
 #include <opencv2/imgproc.hpp>
 
@@ -49,6 +52,18 @@ int garment_pixels(const QImage& image) {
 // Skin: warm, lightly saturated, light.
 int body_pixels(const QImage& image) {
   return pixels_in(image, cv::Scalar(0, 15, 120), cv::Scalar(25, 110, 255));
+}
+
+// The calling thread's time on a CPU and waiting on a run queue (ms), from
+// /proc/thread-self/schedstat; zeros where it cannot be read.
+struct ThreadTimes {
+  double on_cpu_ms = 0.0, waiting_ms = 0.0;
+};
+ThreadTimes gui_thread_times() {
+  std::ifstream in("/proc/thread-self/schedstat");
+  double on_cpu_ns = 0.0, waiting_ns = 0.0;
+  if (!(in >> on_cpu_ns >> waiting_ns)) return {};
+  return {on_cpu_ns / 1e6, waiting_ns / 1e6};
 }
 
 }  // namespace
@@ -108,31 +123,35 @@ class StudioFittingTest : public QObject {
     pulse.setInterval(15);
     auto last = std::chrono::steady_clock::now();
     double max_gap_ms = 0.0, max_gap_at_s = 0.0;
+    // Of the largest gap: the GUI thread's time on a CPU and waiting for one
+    // (Linux schedstat), so a gap tells the GUI's own work from the OS's
+    // scheduling.
+    ThreadTimes last_times = gui_thread_times(), max_gap_times;
+    // The largest gap less the GUI thread's wait for a CPU: what the studio
+    // itself spent (its work, a wait on a lock or the display, the timer).
+    double max_own_gap_ms = 0.0, max_own_gap_at_s = 0.0;
     std::vector<double> gaps_ms;
     int ticks = 0;
     const auto t0 = std::chrono::steady_clock::now();
     connect(&pulse, &QTimer::timeout, [&] {
       const auto now = std::chrono::steady_clock::now();
+      const ThreadTimes times = gui_thread_times();
       const double gap = std::chrono::duration<double, std::milli>(now - last).count();
       if (gap > max_gap_ms) {
         max_gap_ms = gap;
         max_gap_at_s = std::chrono::duration<double>(now - t0).count();
+        max_gap_times = {times.on_cpu_ms - last_times.on_cpu_ms,
+                         times.waiting_ms - last_times.waiting_ms};
+      }
+      const double own = gap - (times.waiting_ms - last_times.waiting_ms);
+      if (own > max_own_gap_ms) {
+        max_own_gap_ms = own;
+        max_own_gap_at_s = std::chrono::duration<double>(now - t0).count();
       }
       gaps_ms.push_back(gap);
       last = now;
+      last_times = times;
       ++ticks;
-    });
-    // The window's composition (the GL view and the widgets) and swap, which
-    // paintGL's own time does not include.
-    std::chrono::steady_clock::time_point compose_start;
-    double longest_compose_ms = 0.0;
-    connect(view(), &QOpenGLWidget::aboutToCompose,
-            [&] { compose_start = std::chrono::steady_clock::now(); });
-    connect(view(), &QOpenGLWidget::frameSwapped, [&] {
-      longest_compose_ms =
-          std::max(longest_compose_ms, std::chrono::duration<double, std::milli>(
-                                           std::chrono::steady_clock::now() - compose_start)
-                                           .count());
     });
     QSignalSpy shown(fitting(), &FittingWorkspace::shown);
     QSignalSpy status(fitting(), &FittingWorkspace::status);
@@ -159,22 +178,32 @@ class StudioFittingTest : public QObject {
     for (const QList<QVariant>& a : status)
       saw_gap |= a.at(0).toString().contains("Sewing") && a.at(0).toString().contains("seam gap");
     QVERIFY(saw_gap);
-    qInfo(
-        "draped in %.2f s (report %.2f s), %d live frames (%.1f fps), largest timer gap %.1f ms at "
-        "%.2f s, "
-        "longest paint %.1f ms (with an upload %.1f ms), longest composition and swap %.1f ms",
-        seconds, result->report.seconds_total, live_frames, live_frames / seconds, max_gap_ms,
-        max_gap_at_s, view()->longest_paint_ms(), view()->longest_upload_ms(), longest_compose_ms);
-    // Responsive: the timer ticked throughout, 99% of the gaps under the
-    // issue's 100 ms, none over 400 ms (a frozen window shows seconds). The
-    // issue asks for every gap under 100 ms: that holds on an idle machine,
-    // but on a loaded 2-core one composing the whole window through
-    // llvmpipe takes up to ~150 ms now and then (docs/benchmarks.md, Studio
-    // 3D); drawing the view in its own native GL window is the fix to come.
     std::sort(gaps_ms.begin(), gaps_ms.end());
     const double p99_gap_ms = gaps_ms.empty() ? 0.0 : gaps_ms[gaps_ms.size() * 99 / 100];
+    qInfo(
+        "draped in %.2f s (report %.2f s), %d live frames (%.1f fps), largest timer gap %.1f ms at "
+        "%.2f s, 99th percentile %.1f ms, "
+        "(of it the GUI thread ran %.1f ms and waited for a CPU %.1f ms), largest gap less "
+        "the wait for a CPU %.1f ms at %.2f s, "
+        "longest render %.1f ms (with an upload %.1f ms), longest paint on the GUI thread %.1f ms",
+        seconds, result->report.seconds_total, live_frames, live_frames / seconds, max_gap_ms,
+        max_gap_at_s, p99_gap_ms, max_gap_times.on_cpu_ms, max_gap_times.waiting_ms, max_own_gap_ms,
+        max_own_gap_at_s, view()->longest_paint_ms(), view()->longest_upload_ms(),
+        view()->longest_gui_paint_ms());
+    // Responsive (issue 7): the event loop processed a timer tick at least
+    // every 100 ms. The GUI thread only hands frames over and paints
+    // finished pictures; the simulation and the rendering run on threads of
+    // their own at lower priorities (docs/benchmarks.md, Studio 3D). What
+    // the studio cannot help is the GUI thread waiting for a CPU when the
+    // machine runs more threads than it has cores (a build beside the test
+    // on two cores: up to a second): every gap less that wait stays under
+    // 100 ms, and 99% of the gaps, wait included. Where the wait cannot be
+    // read (no schedstat), the whole gap is held to 100 ms.
+    QVERIFY2(max_own_gap_ms < 100.0,
+             qPrintable(QString("largest gap less the wait for a CPU %1 ms at %2 s")
+                            .arg(max_own_gap_ms)
+                            .arg(max_own_gap_at_s)));
     QVERIFY2(p99_gap_ms < 100.0, qPrintable(QString("99th-percentile gap %1 ms").arg(p99_gap_ms)));
-    QVERIFY2(max_gap_ms < 400.0, qPrintable(QString("largest gap %1 ms").arg(max_gap_ms)));
     QVERIFY(ticks > seconds * 1000 / 15 / 3);
 
     // The picture: the garment on the body.
@@ -220,7 +249,10 @@ class StudioFittingTest : public QObject {
     // here a plain red, at any size.
     QSignalSpy shown(fitting(), &FittingWorkspace::shown);
     const GarmentTexture red{cv::Mat(1, 1, CV_8UC3, cv::Scalar(30, 30, 220)), 1.0, 1.0};
-    fitting()->set_garment(make_sample_garment("straight_skirt"), "skirt", red);
+    const Garment skirt = make_sample_garment("straight_skirt");
+    PieceTextures textures;
+    for (const Piece& p : skirt.pieces) textures[p.name] = red;
+    fitting()->set_garment(skirt, "skirt", textures);
     QVERIFY(shown.wait(60000));
     QCoreApplication::processEvents();
     view()->set_view(render::View::front);
@@ -229,6 +261,88 @@ class StudioFittingTest : public QObject {
                      pixels_in(shot, cv::Scalar(172, 120, 60), cv::Scalar(180, 255, 255));
     QVERIFY2(reds > 5000, qPrintable(QString("%1 red pixels").arg(reds)));
     QCOMPARE(garment_pixels(shot), 0);  // no untextured teal left
+  }
+
+  void toolbars_show_in_their_workspace_only() {
+    // The 3D view's bar in the 3D workspace only; the mapping's scene tools
+    // (fit, zoom, regions, meshes…) in the mapping workspace only.
+    auto* view_bar = fitting()->findChild<QToolBar*>("view-bar");
+    auto* top = window_->findChild<QToolBar*>("document-toolbar");
+    QVERIFY(view_bar && top);
+    QAction* fit = nullptr;
+    for (QAction* a : top->actions())
+      if (a->text() == "Fit in window") fit = a;
+    QVERIFY(fit);
+    QWidget* fit_button = top->widgetForAction(fit);
+    QVERIFY(fit_button);
+    const std::pair<Workspace, bool> spaces[] = {
+        {Workspace::kFitting, true}, {Workspace::kMapping, false}, {Workspace::kPattern, false},
+        {Workspace::kFitting, true}, {Workspace::kPattern, false}, {Workspace::kMapping, false}};
+    for (const auto& [w, is_3d] : spaces) {
+      window_->set_workspace(w);
+      QCoreApplication::processEvents();
+      QCOMPARE(view_bar->isVisible(), is_3d);
+      QCOMPARE(fit_button->isVisible(), w == Workspace::kMapping);
+    }
+  }
+
+  void each_piece_wears_its_own_fabric() {
+    // The dress's front in denim: indigo in the front view, the back still
+    // the garment's teal (seen from behind); the simulation uses the
+    // largest piece's fabric.
+    QSignalSpy shown(fitting(), &FittingWorkspace::shown);
+    const Garment dress = make_sample_garment("sleeveless_dress");
+    fitting()->set_garment(dress, "dress");
+    QVERIFY(shown.wait(60000));
+    QSignalSpy changed(fitting(), &FittingWorkspace::piece_fabrics_changed);
+    fitting()->set_piece_fabric("front", "denim");
+    QCOMPARE(changed.size(), 1);
+    QCOMPARE(fitting()->piece_fabrics().at("front"), std::string("denim"));
+    QCoreApplication::processEvents();
+    const auto indigo = [](const QImage& shot) {
+      return pixels_in(shot, cv::Scalar(105, 80, 25), cv::Scalar(125, 255, 200));
+    };
+    view()->set_view(render::View::front);
+    const QImage front = view()->snapshot();
+    view()->set_view(render::View::back);
+    const QImage back = view()->snapshot();
+    QVERIFY2(indigo(front) > 5000, qPrintable(QString("%1 indigo pixels").arg(indigo(front))));
+    QVERIFY2(garment_pixels(back) > 5000,
+             qPrintable(QString("%1 teal pixels behind").arg(garment_pixels(back))));
+    QVERIFY2(indigo(back) < indigo(front) / 5,
+             qPrintable(QString("%1 indigo pixels behind").arg(indigo(back))));
+    // The front and back are drafted alike: the larger (or the first) sets the physics.
+    const std::string physics = fitting()->physics_fabric();
+    QVERIFY(physics == "denim" || physics == "cotton_shirting");
+    QCOMPARE(physics, dominant_fabric(dress, fitting()->piece_fabrics(), "cotton_shirting"));
+    // Back to the garment's fabric: no teal lost, no indigo left.
+    fitting()->set_piece_fabric("front", "");
+    view()->set_view(render::View::front);
+    QVERIFY(indigo(view()->snapshot()) < 500);
+  }
+
+  void the_arrangement_previews_where_a_piece_starts() {
+    // A piece's start as the pattern workspace sets it: 10 cm more to the
+    // body's left moves its arranged particles 0.1 m along +x.
+    auto arranged_mean_x = [&](double offset_x_cm) {
+      Garment dress = make_sample_garment("sleeveless_dress");
+      dress.pieces[0].arrangement =
+          Arrangement{"bust_front", PieceSide::kFront, Vec3(offset_x_cm, 0, 0), 0.0};
+      QSignalSpy shown(fitting(), &FittingWorkspace::shown);
+      fitting()->set_garment(dress, "dress");
+      [&] { QVERIFY(shown.wait(60000)); }();
+      const ClothModel& cloth = fitting()->result()->cloth;
+      double sum = 0.0;
+      int n = 0;
+      for (std::size_t i = 0; i < cloth.positions.size(); ++i)
+        if (cloth.piece[i] == 0) {
+          sum += cloth.positions[i].x();
+          ++n;
+        }
+      return n ? sum / n : 0.0;
+    };
+    const double x0 = arranged_mean_x(0.0), x10 = arranged_mean_x(10.0);
+    QVERIFY2(std::abs((x10 - x0) - 0.10) < 0.01, qPrintable(QString("moved %1 m").arg(x10 - x0)));
   }
 
   void views_and_mouse_move_the_camera() {

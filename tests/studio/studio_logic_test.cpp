@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include <unistd.h>
 
@@ -13,12 +14,15 @@
 #include "studio/document_edits.hpp"
 #include "studio/fabric_window.hpp"
 #include "studio/mesh_edit.hpp"
+#include "studio/piece_fabrics.hpp"
 #include "studio/preview.hpp"
 #include "studio/recovery.hpp"
 #include "studio/snap_region.hpp"
 #include "test_util.hpp"
+#include "toile/error.hpp"
 #include "toile/mapping/procedural_fabric.hpp"
 #include "toile/mapping/sample_scene.hpp"
+#include "toile/sim/fabric_properties.hpp"
 
 namespace fs = std::filesystem;
 
@@ -278,4 +282,76 @@ TEST(FabricWindow, SourcePlaneShowsTheFabricThroughThePlacement) {
 }
 
 }  // namespace
+}  // namespace toile::studio
+
+namespace toile::studio {
+
+// ---- a fabric per piece (piece_fabrics.hpp) -----------------------------------
+
+TEST(PieceFabrics, SplitByPieceGivesEachTriangleToItsPiece) {
+  // Two quads side by side sharing the middle edge, as a seam welds two
+  // pieces: the shared vertices carry the lower piece (0).
+  render::SceneMesh whole;
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 2; ++y)
+      whole.positions.insert(whole.positions.end(), {1.0f * x, 1.0f * y, 0});
+  whole.normals.assign(whole.positions.size(), 0.0f);
+  for (std::size_t i = 2; i < whole.normals.size(); i += 3) whole.normals[i] = 1.0f;
+  // Vertex 2x + y; piece 0 on x 0..1, piece 1 on x 1..2.
+  whole.indices = {0, 2, 3, 0, 3, 1, 2, 4, 5, 2, 5, 3};
+  const std::vector<int> piece_of_vertex{0, 0, 0, 0, 1, 1};
+  std::vector<Eigen::Vector2d> uv_of_vertex;
+  for (int v = 0; v < 6; ++v) uv_of_vertex.emplace_back(0.1 * v, 0.0);
+  std::vector<std::vector<Eigen::Vector2d>> uvs;
+  const std::vector<render::SceneMesh> parts =
+      split_by_piece(whole, piece_of_vertex, 2, uv_of_vertex, &uvs);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].indices.size(), 6u);
+  EXPECT_EQ(parts[1].indices.size(), 6u);  // the triangles on the seam edge go to piece 1
+  EXPECT_EQ(parts[0].positions.size(), 12u);
+  EXPECT_EQ(parts[1].positions.size(), 12u);
+  EXPECT_EQ(uvs[1].size(), 4u);
+  EXPECT_NO_THROW(render::validate_scene(render::Scene{{parts[0], parts[1]}}));
+  EXPECT_THROW(split_by_piece(whole, {0, 1}, 2, {}, nullptr), InputError);
+}
+
+TEST(PieceFabrics, SwatchesDominantFabricAndTheSideFile) {
+  for (const FabricProperties& f : fabric_presets()) {
+    const GarmentTexture t = preset_swatch(f.name);
+    EXPECT_EQ(t.bgr.type(), CV_8UC3);
+    EXPECT_GT(t.width_cm, 0.0);
+  }
+  // Denim is indigo: blue over red.
+  const cv::Scalar denim = cv::mean(preset_swatch("denim").bgr);
+  EXPECT_GT(denim[0], 1.5 * denim[2]);
+  EXPECT_THROW(preset_swatch("tweed"), InputError);
+
+  Garment g;
+  g.pieces.push_back({"small", {{0, 0}, {10, 0}, {10, 10}}, PieceSide::kFront, 0, {}, {}, {}, {}});
+  g.pieces.push_back(
+      {"large", {{0, 0}, {50, 0}, {50, 50}, {0, 50}}, PieceSide::kBack, 0, {}, {}, {}, {}});
+  EXPECT_EQ(dominant_fabric(g, {}, "jersey_knit"), "jersey_knit");
+  EXPECT_EQ(dominant_fabric(g, {{"small", "denim"}}, "jersey_knit"), "jersey_knit");
+  EXPECT_EQ(dominant_fabric(g, {{"large", "denim"}}, "jersey_knit"), "denim");
+  EXPECT_EQ(fabric_of({{"large", "denim"}}, "small", "silk_charmeuse"), "silk_charmeuse");
+
+  test::TempDir tmp;
+  const fs::path side = piece_fabrics_file(tmp.path() / "dress.cloth");
+  EXPECT_EQ(side.filename(), "dress.cloth.fabrics.json");
+  const PieceFabrics fabrics{{"front", "denim"}, {"back", "silk_charmeuse"}};
+  save_piece_fabrics(side, fabrics);
+  EXPECT_EQ(load_piece_fabrics(side), fabrics);
+  std::ofstream(side) << R"({"format": "toile-studio-piece-fabrics", "version": 1,
+                            "pieces": {"front": "tweed"}})";
+  try {
+    load_piece_fabrics(side);
+    FAIL() << "a fabric that is not a preset";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("front"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(side.string()), std::string::npos) << e.what();
+  }
+  std::ofstream(side) << "{ not json";
+  EXPECT_THROW(load_piece_fabrics(side), InputError);
+}
+
 }  // namespace toile::studio

@@ -3,11 +3,15 @@
 // each (the seam's lengths checked, a mismatch flagged, reversed with one
 // click), pins, mirror and duplicate keeping seams on the same edges, save
 // and reopen as .cloth and as pattern JSON; and a photo region made into a
-// piece of its real size wearing the region's fabric.
+// piece of its real size wearing the region's fabric; undo and redo of the
+// edits restore the pattern exactly.
 
 #include <filesystem>
 #include <fstream>
 
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QInputDialog>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -18,6 +22,7 @@
 #include "studio/pattern_edits.hpp"
 #include "studio/pattern_workspace.hpp"
 #include "studio/photo_piece.hpp"
+#include "studio/work_view.hpp"
 #include "test_util.hpp"
 #include "toile/image/image_io.hpp"
 #include "toile/mapping/sample_scene.hpp"
@@ -45,6 +50,16 @@ class StudioPatternTest : public QObject {
     click_cm(x1, y1);
     click_cm(x0, y1);
     click_cm(x0, y0);
+  }
+  // Presses at `from` (cm), moves to `to` and releases there.
+  void drag_cm(Vec2 from_cm, Vec2 to_cm) {
+    const QPoint from = canvas()->to_view(from_cm).toPoint();
+    const QPoint to = canvas()->to_view(to_cm).toPoint();
+    QTest::mousePress(canvas(), Qt::LeftButton, {}, from);
+    QMouseEvent move(QEvent::MouseMove, QPointF(to), canvas()->mapToGlobal(QPointF(to)),
+                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(canvas(), &move);
+    QTest::mouseRelease(canvas(), Qt::LeftButton, {}, to);
   }
   // Picks the outline span between two outline points (cm) of one piece.
   void pick_span(Vec2 from, Vec2 to) {
@@ -151,14 +166,61 @@ class StudioPatternTest : public QObject {
     QCOMPARE(g.seams.size(), 1u);
     // Dragging a piece moves it by whole grid cells.
     ws_->set_tool(PatternTool::kSelect);
-    const QPoint from = canvas()->to_view({25, 30}).toPoint();
-    const QPoint to = canvas()->to_view({31, 34}).toPoint();
-    QTest::mousePress(canvas(), Qt::LeftButton, {}, from);
-    QMouseEvent move(QEvent::MouseMove, QPointF(to), canvas()->mapToGlobal(QPointF(to)),
-                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
-    QApplication::sendEvent(canvas(), &move);
-    QTest::mouseRelease(canvas(), Qt::LeftButton, {}, to);
+    drag_cm({25, 30}, {31, 34});
     QCOMPARE(ws_->garment().pieces[0].outline[0], Vec2(16, 14));
+  }
+
+  void edits_are_undone_and_redone_exactly() {
+    QUndoStack* undo = ws_->undo_stack();
+    QCOMPARE(undo->count(), 0);
+    // The garment after each of the edits, the first entry before any.
+    std::vector<Garment> states{ws_->garment()};
+    auto step = [&] { states.push_back(ws_->garment()); };
+    draw_rect(10, 10, 40, 60);  // 1: draw
+    step();
+    draw_rect(60, 10, 90, 60);  // 2: draw
+    step();
+    ws_->set_tool(PatternTool::kSew);  // 3: sew
+    pick_span({40, 10}, {40, 60});
+    pick_span({60, 60}, {60, 10});
+    step();
+    ws_->reverse_seam(0);  // 4: reverse
+    step();
+    ws_->set_tool(PatternTool::kPin);  // 5: pin
+    click_cm(20, 58);
+    step();
+    canvas()->select(0);  // 6: rename (the seam and the pin follow)
+    QVERIFY(ws_->rename_selected("front"));
+    step();
+    ws_->set_tool(PatternTool::kSelect);  // 7: move by dragging
+    drag_cm({75, 30}, {79, 30});
+    step();
+    QCOMPARE(undo->count(), 7);
+    for (std::size_t i = 1; i < states.size(); ++i) QVERIFY(states[i] != states[i - 1]);
+    QCOMPARE(ws_->garment().seams[0].a.piece, std::string("front"));
+    // Five undone: the pattern as it was after the second edit, exactly.
+    for (int i = 0; i < 5; ++i) undo->undo();
+    QVERIFY(ws_->garment() == states[2]);
+    QVERIFY(ws_->garment().seams.empty());
+    undo->undo();
+    undo->undo();
+    QVERIFY(ws_->garment() == states[0]);
+    // Redone: each state again, in turn.
+    for (std::size_t i = 1; i < states.size(); ++i) {
+      undo->redo();
+      QVERIFY2(ws_->garment() == states[i], qPrintable(QString("after redo %1").arg(i)));
+    }
+    // A new edit after an undo drops the redo branch; mirror and duplicate undo too.
+    undo->undo();
+    canvas()->select(1);
+    ws_->findChild<QPushButton*>("mirror-piece")->click();
+    QVERIFY(ws_->garment() != states[6]);
+    QVERIFY(!undo->canRedo());
+    ws_->findChild<QPushButton*>("duplicate-piece")->click();
+    QCOMPARE(ws_->garment().pieces.size(), 3u);
+    undo->undo();
+    undo->undo();
+    QVERIFY(ws_->garment() == states[6]);
   }
 
   void save_and_reopen_cloth_and_json() {
@@ -193,6 +255,54 @@ class StudioPatternTest : public QObject {
     const SeamCheck c = check_seam(back, back.seams[0]);
     QVERIFY(std::abs(c.length_a_cm - 50.0) < 1e-6);
     QVERIFY(std::abs(c.length_b_cm - 50.0) < 1e-6);
+
+    // Where a piece starts around the body: landmark, offset and wrap, set
+    // in the panel, saved in the .cloth, undone as one step.
+    canvas()->select(0);
+    ws_->findChild<QComboBox*>("piece-start")->setCurrentText("hips_front");
+    emit ws_->findChild<QComboBox*>("piece-start")
+        ->activated(ws_->findChild<QComboBox*>("piece-start")->currentIndex());
+    ws_->findChild<QDoubleSpinBox*>("offset-x")->setValue(4.0);
+    ws_->findChild<QDoubleSpinBox*>("offset-z")->setValue(-2.5);
+    ws_->findChild<QDoubleSpinBox*>("wrap-radius")->setValue(18.0);
+    const Arrangement want{"hips_front", PieceSide::kFront, Vec3(4.0, 0.0, -2.5), 18.0};
+    QVERIFY(ws_->garment().pieces[0].arrangement.has_value());
+    QVERIFY(*ws_->garment().pieces[0].arrangement == want);
+    QVERIFY(ws_->save_file(cloth));
+    ws_->set_garment(Garment{});
+    QVERIFY(ws_->open_file(cloth));
+    QVERIFY(ws_->garment().pieces[0].arrangement.has_value());
+    QVERIFY(*ws_->garment().pieces[0].arrangement == want);
+    canvas()->select(0);
+    ws_->set_arrangement("", Vec3::Zero(), 0.0);  // automatic again
+    QVERIFY(!ws_->garment().pieces[0].arrangement.has_value());
+    ws_->undo_stack()->undo();
+    QVERIFY(*ws_->garment().pieces[0].arrangement == want);
+
+    // The pieces' own fabrics go beside the file and come back with it.
+    ws_->set_piece_fabrics({{"piece_1", "denim"}, {"no_such_piece", "silk_charmeuse"}});
+    QCOMPARE(ws_->piece_fabrics().size(), 1u);  // only pieces of the garment
+    QVERIFY(ws_->save_file(cloth));
+    QVERIFY(fs::exists(piece_fabrics_file(cloth)));
+    ws_->set_garment(Garment{});
+    QVERIFY(ws_->piece_fabrics().empty());
+    QVERIFY(ws_->open_file(cloth));
+    QCOMPARE(ws_->piece_fabrics().size(), 1u);
+    QCOMPARE(ws_->piece_fabrics().at("piece_1"), std::string("denim"));
+    // Drape hands them on; undo takes the choice back.
+    ws_->set_piece_fabrics({});
+    QVERIFY(ws_->piece_fabrics().empty());
+    ws_->undo_stack()->undo();
+    QCOMPARE(ws_->piece_fabrics().at("piece_1"), std::string("denim"));
+    QSignalSpy drape(ws_.get(), &PatternWorkspace::drape_requested);
+    for (QPushButton* b : ws_->findChildren<QPushButton*>())
+      if (b->text() == "Drape") b->click();
+    QCOMPARE(drape.size(), 1);
+    QCOMPARE(drape.at(0).at(2).value<PieceFabrics>().at("piece_1"), std::string("denim"));
+    // Saved without any: the old side file goes.
+    ws_->set_piece_fabrics({});
+    QVERIFY(ws_->save_file(cloth));
+    QVERIFY(!fs::exists(piece_fabrics_file(cloth)));
 
     // A file that is not a pattern: an error, the garment kept.
     const fs::path bad = tmp_->path() / "bad.cloth";
@@ -231,9 +341,9 @@ class StudioPatternTest : public QObject {
       if (b->text() == "Drape") b->click();
     QCOMPARE(drape.size(), 1);
     QCOMPARE(drape.at(0).at(0).value<Garment>().pieces.size(), 1u);
-    const auto sent = drape.at(0).at(1).value<std::optional<GarmentTexture>>();
-    QVERIFY(sent.has_value());
-    QCOMPARE(sent->width_cm, 20.0);
+    const auto sent = drape.at(0).at(1).value<PieceTextures>();
+    QCOMPARE(sent.size(), 1u);
+    QCOMPARE(sent.at("bodice").width_cm, 20.0);
   }
 
   void the_selected_region_of_the_document_becomes_a_piece_with_its_fabric() {
@@ -271,6 +381,51 @@ class StudioPatternTest : public QObject {
     QVERIFY(t->width_cm > 0 && t->height_cm > 0);
     QVERIFY(!window.piece_from_selected_region(0.0));  // a bad scale: an error, no piece
     QCOMPARE(window.pattern()->garment().pieces.size(), 1u);
+
+    // The scale by two clicks: the region's left and right ends, said to be
+    // 40 cm apart, make a piece 40 cm wide, its height in proportion.
+    WorkView* view = window.work_view();
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.work_view()->fit();
+    QCoreApplication::processEvents();
+    const QPointF a(bounds.x, bounds.y + bounds.height / 2);
+    const QPointF b(bounds.x + bounds.width, bounds.y + bounds.height / 2);
+    const auto view_pos = [&](QPointF photo) { return view->mapFromScene(photo); };
+    QSignalSpy measured(view, &WorkView::measured);
+    // Answers the distance dialog the measure opens.
+    bool answered = false;
+    QTimer answer;
+    answer.setInterval(20);
+    connect(&answer, &QTimer::timeout, [&] {
+      if (auto* d = qobject_cast<QInputDialog*>(QApplication::activeModalWidget())) {
+        d->setDoubleValue(40.0);
+        d->accept();
+        answered = true;
+      }
+    });
+    answer.start();
+    emit window.pattern()->photo_piece_measure_requested();
+    QCOMPARE(window.workspace(), Workspace::kMapping);
+    QVERIFY(view->measuring());
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, view_pos(a));
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, view_pos(b));
+    QTRY_VERIFY(answered);
+    QCOMPARE(measured.size(), 1);
+    QCOMPARE(window.workspace(), Workspace::kPattern);
+    const Garment& g2 = window.pattern()->garment();
+    QCOMPARE(g2.pieces.size(), 2u);
+    Eigen::AlignedBox2d box2;
+    for (const Vec2& v : g2.pieces[1].outline) box2.extend(v);
+    const double px_per_cm = bounds.width / 40.0;
+    QVERIFY2(std::abs(box2.sizes().x() - 40.0) < tolerance,
+             qPrintable(QString("%1 cm wide").arg(box2.sizes().x())));
+    QVERIFY(std::abs(box2.sizes().y() - bounds.height / px_per_cm) < tolerance);
+    // Points on one spot, or no distance: an error, no piece.
+    QVERIFY(!window.piece_from_measured_region(a, a, 40.0));
+    QVERIFY(!window.piece_from_measured_region(a, b, 0.0));
+    QCOMPARE(window.pattern()->garment().pieces.size(), 2u);
   }
 };
 
