@@ -58,7 +58,8 @@ void PatternCanvas::set_tool(PatternTool tool) {
   const char* hints[] = {"Drag a piece to move it; drag the board with the right button",
                          "Click grid points in turn; click the first again (or Enter) to close",
                          "Pick two outline points on one piece, then two on another",
-                         "Click on a piece to pin it to the chosen landmark"};
+                         "Click on a piece to pin it to the chosen landmark",
+                         "Drag a segment of an outline to bend it into a curve"};
   emit message(tr(hints[static_cast<int>(tool)]));
   update();
 }
@@ -239,7 +240,7 @@ void PatternCanvas::paintEvent(QPaintEvent*) {
   // The piece being drawn, and the seam side being picked.
   if (!draft_.empty()) {
     QPolygonF line;
-    for (const auto& [i, j] : draft_) line << to_view({i * grid_cm_, j * grid_cm_});
+    for (const Vec2& v : draft_) line << to_view(v);
     p.setPen(QPen(theme::kHighlight, 2.0));
     p.drawPolyline(line);
     p.setPen(QPen(theme::kHighlight, 1.0, Qt::DashLine));
@@ -271,6 +272,18 @@ void PatternCanvas::paintEvent(QPaintEvent*) {
     p.setBrush(theme::kHighlight);
     p.drawEllipse(to_view(v), 5, 5);
   }
+  if (bend_) {
+    const Piece& piece = garment_->pieces[static_cast<std::size_t>(bend_->first)];
+    const Vec2 a = piece.outline[static_cast<std::size_t>(bend_->second)];
+    const Vec2 b =
+        piece.outline[static_cast<std::size_t>(bend_->second + 1) % piece.outline.size()];
+    QPolygonF curve{to_view(a)};
+    for (const Vec2& v :
+         flatten_quadratic(a, quadratic_control(a, b, bend_through_), b, kCurveToleranceCm))
+      curve << to_view(v);
+    p.setPen(QPen(theme::kHighlight, 2.0));
+    p.drawPolyline(curve);
+  }
   // The scale, bottom left.
   p.setPen(QColor(160, 160, 166));
   p.drawText(QRectF(10, height() - 24, 300, 18), Qt::AlignLeft,
@@ -300,15 +313,25 @@ void PatternCanvas::mousePressEvent(QMouseEvent* event) {
       break;
     }
     case PatternTool::kDraw: {
-      const std::array<int, 2> node{static_cast<int>(std::lround(cm.x() / grid_cm_)),
-                                    static_cast<int>(std::lround(cm.y() / grid_cm_))};
-      if (draft_.size() >= 3 && node == draft_.front()) {
+      // A grid point, or with Shift the point clicked.
+      const bool free = event->modifiers() & Qt::ShiftModifier;
+      const Vec2 point = free ? cm
+                              : Vec2(std::round(cm.x() / grid_cm_) * grid_cm_,
+                                     std::round(cm.y() / grid_cm_) * grid_cm_);
+      const double near_cm = kPickPx / scale_;
+      if (draft_.size() >= 3 && (point - draft_.front()).norm() < (free ? near_cm : 1e-9)) {
         finish_draft();
-      } else if (draft_.empty() || node != draft_.back()) {
-        draft_.push_back(node);
+      } else if (draft_.empty() || (point - draft_.back()).norm() > 1e-9) {
+        if (draft_.empty()) draft_on_grid_ = true;
+        draft_on_grid_ &= !free;
+        draft_.push_back(point);
       }
       break;
     }
+    case PatternTool::kCurve:
+      bend_ = segment_at(pos);
+      if (bend_) bend_through_ = cm;
+      break;
     case PatternTool::kSew:
       sew_click(pos);
       break;
@@ -332,6 +355,8 @@ void PatternCanvas::mouseMoveEvent(QMouseEvent* event) {
   if (pan_from_) {
     origin_ += pos - *pan_from_;
     pan_from_ = pos;
+  } else if (bend_) {
+    bend_through_ = to_cm(pos);
   } else if (drag_from_cm_ && selected_ >= 0) {
     // Whole grid cells, so that drawn pieces stay on the grid.
     const Vec2 d = to_cm(pos) - *drag_from_cm_;
@@ -346,8 +371,26 @@ void PatternCanvas::mouseMoveEvent(QMouseEvent* event) {
   update();
 }
 
-void PatternCanvas::mouseReleaseEvent(QMouseEvent*) {
+void PatternCanvas::mouseReleaseEvent(QMouseEvent* event) {
   pan_from_.reset();
+  if (bend_) {
+    const auto [piece, segment] = *bend_;
+    bend_.reset();
+    const Piece& p = garment_->pieces[static_cast<std::size_t>(piece)];
+    const Vec2 a = p.outline[static_cast<std::size_t>(segment)];
+    const Vec2 b = p.outline[static_cast<std::size_t>(segment + 1) % p.outline.size()];
+    // A click without a drag, or a drag along the segment, bends nothing.
+    const Vec2 through = to_cm(event->position());
+    const Vec2 d = (b - a).normalized();
+    const Vec2 off = through - a;
+    if (std::abs(off.x() * d.y() - off.y() * d.x()) * scale_ >= 2.0) {
+      const int added = bend_segment(*garment_, piece, segment, through);
+      emit message(
+          tr("Curved: %1 points, flattened to within %2 cm").arg(added + 2).arg(kCurveToleranceCm));
+      emit edited(tr("Bend segment"));
+    }
+    update();
+  }
   if (drag_from_cm_ && moved_cm_ != Vec2::Zero()) emit edited(tr("Move piece"));
   drag_from_cm_.reset();
 }
@@ -367,6 +410,7 @@ void PatternCanvas::keyPressEvent(QKeyEvent* event) {
     draft_.clear();
     sew_start_.reset();
     sew_first_.reset();
+    bend_.reset();
   } else {
     QWidget::keyPressEvent(event);
     return;
@@ -374,9 +418,45 @@ void PatternCanvas::keyPressEvent(QKeyEvent* event) {
   update();
 }
 
+std::optional<std::pair<int, int>> PatternCanvas::segment_at(const QPointF& view) const {
+  std::optional<std::pair<int, int>> best;
+  double best_px = kPickPx;
+  for (std::size_t i = 0; i < garment_->pieces.size(); ++i) {
+    const std::vector<Vec2>& o = garment_->pieces[i].outline;
+    for (std::size_t k = 0; k < o.size(); ++k) {
+      const QPointF a = to_view(o[k]), b = to_view(o[(k + 1) % o.size()]);
+      const QPointF ab = b - a;
+      const double len2 = QPointF::dotProduct(ab, ab);
+      if (len2 < 1e-9) continue;
+      const double t = QPointF::dotProduct(view - a, ab) / len2;
+      // Away from the ends: those are the vertices' own.
+      const double end_t = kPickPx / std::sqrt(len2);
+      if (t <= end_t || t >= 1.0 - end_t) continue;
+      const QPointF q = a + t * ab - view;
+      const double px = std::hypot(q.x(), q.y());
+      if (px < best_px) {
+        best_px = px;
+        best = std::pair(static_cast<int>(i), static_cast<int>(k));
+      }
+    }
+  }
+  return best;
+}
+
 void PatternCanvas::finish_draft() {
   try {
-    Piece piece = grid_piece(unused_piece_name(*garment_, "piece"), grid_cm_, draft_);
+    const std::string name = unused_piece_name(*garment_, "piece");
+    Piece piece;
+    if (draft_on_grid_) {
+      // The paper's method: the grid points selected in turn.
+      std::vector<std::array<int, 2>> nodes;
+      for (const Vec2& v : draft_)
+        nodes.push_back({static_cast<int>(std::lround(v.x() / grid_cm_)),
+                         static_cast<int>(std::lround(v.y() / grid_cm_))});
+      piece = grid_piece(name, grid_cm_, nodes);
+    } else {
+      piece = free_piece(name, draft_);
+    }
     garment_->pieces.push_back(std::move(piece));
     draft_.clear();
     selected_ = static_cast<int>(garment_->pieces.size()) - 1;

@@ -4,9 +4,11 @@
 // seams (each side drawn with its direction; mismatched lengths in red)
 // and pins. Tools: select and move pieces; draw a piece by clicking grid
 // points in turn (the paper's method, paper-notes §3.1), closed by clicking
-// the first point again or Enter; sew by picking a span on one piece and a
+// the first point again or Enter (with Shift a point goes where clicked,
+// off the grid: free points); sew by picking a span on one piece and a
 // span on another (two outline vertices each); pin a piece point to a body
-// landmark.
+// landmark; bend a segment into a curve by dragging it (the curve passes
+// through the cursor, flattened as the core flattens curved edges).
 
 #include <array>
 #include <optional>
@@ -18,7 +20,7 @@
 
 namespace toile::studio {
 
-enum class PatternTool { kSelect, kDraw, kSew, kPin };
+enum class PatternTool { kSelect, kDraw, kSew, kPin, kCurve };
 
 class PatternCanvas : public QWidget {
   Q_OBJECT
@@ -40,8 +42,8 @@ class PatternCanvas : public QWidget {
   /// Where a pattern point (cm) is in the widget, and back.
   QPointF to_view(const Vec2& cm) const;
   Vec2 to_cm(const QPointF& view) const;
-  /// The grid points clicked so far for the piece being drawn.
-  const std::vector<std::array<int, 2>>& draft() const { return draft_; }
+  /// The points clicked so far for the piece being drawn (cm).
+  const std::vector<Vec2>& draft() const { return draft_; }
 
  signals:
   /// The garment was edited (a piece drawn or moved, a seam or pin added),
@@ -73,7 +75,13 @@ class PatternCanvas : public QWidget {
   QPointF origin_;      // where (0, 0) cm is in the widget
   bool fitted_ = false;
   int selected_ = -1;
-  std::vector<std::array<int, 2>> draft_;
+  std::vector<Vec2> draft_;
+  bool draft_on_grid_ = true;  // every point a grid point (else free points)
+  // A bend: the piece and segment dragged, and where the curve passes.
+  std::optional<std::pair<int, int>> bend_;
+  Vec2 bend_through_ = Vec2::Zero();
+  // The segment (piece, first vertex) near a point in the widget, away from its ends.
+  std::optional<std::pair<int, int>> segment_at(const QPointF& view) const;
   QPointF hover_;
   // A drag: moving a piece (by whole grid cells), or panning the board.
   std::optional<Vec2> drag_from_cm_;

@@ -1,5 +1,7 @@
 #include "studio/pattern_edits.hpp"
 
+#include "toile/error.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -104,6 +106,61 @@ void remove_piece(Garment& garment, int index) {
   std::erase_if(garment.seams,
                 [&](const Seam& s) { return s.a.piece == name || s.b.piece == name; });
   std::erase_if(garment.constraints, [&](const ConstraintPoint& c) { return c.piece == name; });
+}
+
+Piece free_piece(const std::string& name, const std::vector<Vec2>& points_cm) {
+  Piece p;
+  p.name = name;
+  for (const Vec2& v : points_cm) {
+    if (!v.allFinite()) throw InputError("piece '" + name + "': a point is not finite");
+    if (!p.outline.empty() && (p.outline.back() - v).norm() < 1e-9) continue;
+    p.outline.push_back(v);
+  }
+  if (p.outline.size() > 1 && (p.outline.front() - p.outline.back()).norm() < 1e-9)
+    p.outline.pop_back();
+  if (p.outline.size() < 3) throw InputError("piece '" + name + "': place at least 3 points");
+  const double area = outline_area(p.outline);
+  if (std::abs(area) < 1e-9) throw InputError("piece '" + name + "': the points enclose no area");
+  if (area < 0) std::reverse(p.outline.begin(), p.outline.end());
+  const int n = static_cast<int>(p.outline.size());
+  for (int k = 0; k < n; ++k) p.edges.push_back({"e" + std::to_string(k), {k, (k + 1) % n}});
+  return p;
+}
+
+Vec2 quadratic_control(const Vec2& a, const Vec2& b, const Vec2& through) {
+  // B(½) = (a + 2c + b) / 4 = through.
+  return 2.0 * through - 0.5 * (a + b);
+}
+
+int bend_segment(Garment& garment, int index, int segment, const Vec2& through_cm,
+                 double tolerance_cm) {
+  Piece& p = garment.pieces.at(static_cast<std::size_t>(index));
+  const int n = static_cast<int>(p.outline.size());
+  if (segment < 0 || segment >= n) throw InputError("piece '" + p.name + "': no such segment");
+  const Vec2 a = p.outline[static_cast<std::size_t>(segment)];
+  const Vec2 b = p.outline[static_cast<std::size_t>((segment + 1) % n)];
+  std::vector<Vec2> points =
+      flatten_quadratic(a, quadratic_control(a, b, through_cm), b, tolerance_cm);
+  points.pop_back();  // b itself is the next vertex already
+  const int k = static_cast<int>(points.size());
+  if (k == 0) return 0;
+  p.outline.insert(p.outline.begin() + segment + 1, points.begin(), points.end());
+  // Vertices after the segment move k on; a span over the segment takes
+  // the new points (it runs from `segment` to a later vertex).
+  const auto shift = [&](int& v) {
+    if (v > segment) v += k;
+  };
+  for (NamedEdge& e : p.edges) {
+    shift(e.span.from);
+    shift(e.span.to);
+  }
+  for (Seam& s : garment.seams)
+    for (SeamSide* side : {&s.a, &s.b})
+      if (side->piece == p.name) {
+        shift(side->span.from);
+        shift(side->span.to);
+      }
+  return k;
 }
 
 }  // namespace toile::studio

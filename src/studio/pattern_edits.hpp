@@ -5,6 +5,7 @@
 // pointing at the same outline stretches.
 
 #include <string>
+#include <vector>
 
 #include "toile/pattern/garment.hpp"
 
@@ -37,6 +38,25 @@ std::string unused_piece_name(const Garment& garment, const std::string& base);
 /// `name` as the pattern files take a piece name (one token, no '#', not
 /// a number): spaces and '#' become '_', a number gets a "piece_" prefix.
 std::string piece_name(const std::string& name);
+
+/// A piece of free points (cm), as grid_piece makes one of grid points:
+/// repeated points dropped, counter-clockwise, an edge "e0", "e1", … per
+/// stretch between two points. InputError for fewer than 3 distinct points
+/// or no area.
+Piece free_piece(const std::string& name, const std::vector<Vec2>& points_cm);
+
+/// Bends the segment of piece `index` from outline vertex `segment` to the
+/// next into a quadratic Bézier that passes through `through_cm` halfway
+/// (t = ½: its control point is 2·through − (start + end)/2), flattened as
+/// the core flattens curved edges (flatten_quadratic within `tolerance_cm`).
+/// The points replace the straight segment; edges, seam spans and pins
+/// keep pointing at the same stretches of outline (a span over the segment
+/// takes its new points). Returns how many points were inserted.
+int bend_segment(Garment& garment, int index, int segment, const Vec2& through_cm,
+                 double tolerance_cm = kCurveToleranceCm);
+
+/// The control point of the quadratic through `through` halfway from `a` to `b`.
+Vec2 quadratic_control(const Vec2& a, const Vec2& b, const Vec2& through);
 
 /// Seams whose sides differ by more than this (cm) are flagged: the
 /// drape's own check (validate_garment's default tolerance).

@@ -144,7 +144,8 @@ void PatternWorkspace::build_ui() {
       {PatternTool::kSelect, "select", tr("Move"), "V"},
       {PatternTool::kDraw, "region", tr("Draw piece"), "D"},
       {PatternTool::kSew, "mesh", tr("Sew"), "S"},
-      {PatternTool::kPin, "snap", tr("Pin"), "P"}};
+      {PatternTool::kPin, "snap", tr("Pin"), "P"},
+      {PatternTool::kCurve, "mesh", tr("Curve"), "C"}};
   for (const auto& [t, icon, text, key] : tool_list) {
     QAction* a = bar->addAction(theme::icon(icon), text);
     a->setCheckable(true);

@@ -170,6 +170,70 @@ class StudioPatternTest : public QObject {
     QCOMPARE(ws_->garment().pieces[0].outline[0], Vec2(16, 14));
   }
 
+  void free_points_and_curves() {
+    // With Shift, points go where clicked, off the 2 cm grid.
+    ws_->set_tool(PatternTool::kDraw);
+    const std::vector<Vec2> free{{10.5, 10.3}, {41.1, 10.3}, {41.1, 60.7}, {10.5, 60.7}};
+    for (const Vec2& v : free)
+      QTest::mouseClick(canvas(), Qt::LeftButton, Qt::ShiftModifier,
+                        canvas()->to_view(v).toPoint());
+    QTest::keyClick(canvas(), Qt::Key_Return);
+    QCOMPARE(ws_->garment().pieces.size(), 1u);
+    const Piece& p = ws_->garment().pieces[0];
+    QCOMPARE(p.outline.size(), 4u);
+    for (std::size_t i = 0; i < 4; ++i)  // as clicked, to the view's pixel (1/scale cm)
+      QVERIFY2((p.outline[i] - free[i]).norm() < 0.3,
+               qPrintable(QString("%1, %2").arg(p.outline[i].x()).arg(p.outline[i].y())));
+    QVERIFY(std::abs(p.outline[0].x() / 2.0 - std::round(p.outline[0].x() / 2.0)) > 0.05);
+
+    // A rectangle on the grid, its bottom bent 6 cm down by dragging the
+    // middle of it: a parabola through (25, 4), flattened to 0.05 cm, its
+    // area 2/3 · 30 · 6 cm² more; the right side's seam keeps its stretch.
+    draw_rect(50, 10, 80, 60);
+    draw_rect(90, 10, 120, 60);
+    ws_->set_tool(PatternTool::kSew);
+    pick_span({80, 10}, {80, 60});
+    pick_span({90, 60}, {90, 10});
+    QCOMPARE(ws_->garment().seams.size(), 1u);
+    const Garment before = ws_->garment();
+    const double seam_before = check_seam(before, before.seams[0]).length_a_cm;
+    ws_->set_tool(PatternTool::kCurve);
+    drag_cm({65, 10}, {65, 4});
+    const Piece& bent = ws_->garment().pieces[1];
+    QVERIFY2(bent.outline.size() > 8, qPrintable(QString::number(bent.outline.size())));
+    double lowest = 1e9;
+    for (const Vec2& v : bent.outline) lowest = std::min(lowest, v.y());
+    QVERIFY2(std::abs(lowest - 4.0) < 0.3, qPrintable(QString::number(lowest)));
+    const double area = outline_area(bent.outline);
+    QVERIFY2(std::abs(area - (30.0 * 50.0 + 2.0 / 3.0 * 30.0 * 6.0)) < 2.0,
+             qPrintable(QString::number(area)));
+    // Every new point on the curve: within the flattening tolerance of it.
+    // (where the release landed: the view's whole pixel nearest (65, 4))
+    const Vec2 through = canvas()->to_cm(QPointF(canvas()->to_view({65, 4}).toPoint()));
+    const Vec2 a(50, 10), b(80, 10), c = quadratic_control(a, b, through);
+    for (const Vec2& v : bent.outline) {
+      if (v.y() >= 10.0 - 1e-9) continue;
+      double nearest = 1e9;
+      for (int i = 0; i <= 2000; ++i) {
+        const double t = i / 2000.0;
+        const Vec2 q = (1 - t) * (1 - t) * a + 2 * t * (1 - t) * c + t * t * b;
+        nearest = std::min(nearest, (q - v).norm());
+      }
+      QVERIFY(nearest < 0.02);
+    }
+    const SeamCheck after = check_seam(ws_->garment(), ws_->garment().seams[0]);
+    QVERIFY(std::abs(after.length_a_cm - seam_before) < 1e-9);
+    QCOMPARE(span_points(bent, ws_->garment().seams[0].a.span).front(), Vec2(80, 10));
+    // JSON keeps the flattened curve exactly; undo straightens it.
+    const fs::path json = tmp_->path() / "curve.json";
+    QVERIFY(ws_->save_file(json));
+    const Garment saved = ws_->garment();
+    ws_->undo_stack()->undo();
+    QVERIFY(ws_->garment() == before);
+    QVERIFY(ws_->open_file(json));
+    QVERIFY(ws_->garment().pieces[1].outline == saved.pieces[1].outline);
+  }
+
   void edits_are_undone_and_redone_exactly() {
     QUndoStack* undo = ws_->undo_stack();
     QCOMPARE(undo->count(), 0);
