@@ -204,7 +204,7 @@ void FittingView::render_loop() {
   render::Scene scene;  // as uploaded
   std::vector<std::array<int, 3>> frame_triangles;
   for (;;) {
-    const std::uint64_t seen = posted_.load();
+    const int seen = posted_.load();
     if (quit_) return;
     const std::unique_ptr<Request> taken(pending_.exchange(nullptr));
     if (!taken) {

@@ -153,9 +153,11 @@ class FittingView : public QWidget {
   // on it (a lock held by a preempted lower-priority thread would stall the
   // GUI until that thread got a CPU again; so would Qt's event queue lock,
   // so the render thread posts no events: the GUI polls).
-  std::atomic<Request*> pending_{nullptr};      // owned; swapped in by the GUI, out by the renderer
-  std::atomic<Picture*> picture_{nullptr};      // owned; swapped in by the renderer, out by the GUI
-  std::atomic<std::uint64_t> posted_{0};        // bumped (and notified) at each request and at quit
+  std::atomic<Request*> pending_{nullptr};  // owned; swapped in by the GUI, out by the renderer
+  std::atomic<Picture*> picture_{nullptr};  // owned; swapped in by the renderer, out by the GUI
+  // Bumped (and notified) at each request and at quit; an int, the type
+  // libstdc++ waits on with a futex directly (wider ones go through a pool).
+  std::atomic<int> posted_{0};
   std::atomic<std::uint64_t> drawn_serial_{0};  // the newest request drawn (or failed)
   std::atomic<bool> quit_{false};
   std::atomic<bool> has_error_{false};

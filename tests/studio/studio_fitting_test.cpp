@@ -274,7 +274,7 @@ class StudioFittingTest : public QObject {
     // on the two-core build VM (README, Toile Studio: Responsiveness), every
     // gap less the GUI thread's wait for a CPU under 150 ms and the GUI
     // thread's own CPU time between two ticks under 150 ms. Every gap under
-    // 100 ms, as the issue says, held in 11 of 13 runs at load 4–5.5
+    // 100 ms, as the issue says, held in 15 of 17 runs at load 4–6
     // (largest 103 ms) and in none of 9 at load 5–9 (up to 321 ms; less the
     // wait for a CPU up to 141 ms): the largest gaps are the GUI thread
     // waiting for a CPU, or woken from poll() and not yet run, which the
