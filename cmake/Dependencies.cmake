@@ -31,5 +31,5 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 # The desktop app (src/studio) and its QTest tests; Debian's qt6-base-dev.
 if(TOILE_BUILD_STUDIO)
-  find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Concurrent OpenGLWidgets Test)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Concurrent Test)
 endif()

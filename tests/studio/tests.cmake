@@ -24,8 +24,9 @@ target_compile_definitions(studio_screenshot_tests PRIVATE
   TOILE_LSAN_SUPP="${CMAKE_CURRENT_SOURCE_DIR}/studio/lsan.supp")
 add_dependencies(studio_screenshot_tests toile-studio)
 
-# The 3D fitting workspace: its QOpenGLWidget needs GL, so the test runs on
-# the xcb platform under a virtual X server (offscreen has no GL for it).
+# The 3D fitting workspace, on the xcb platform under a virtual X server, as
+# on a desktop: the window's composition and the X server share the cores
+# with the simulation and the view's render thread (EGL offscreen).
 add_executable(studio_fitting_tests studio/studio_fitting_test.cpp)
 set_target_properties(studio_fitting_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(studio_fitting_tests PRIVATE toile_studio_lib toile_warnings Qt6::Test)
