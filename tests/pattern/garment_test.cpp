@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -45,6 +46,16 @@ TEST(Garment, CurvesAreFlattenedWithinTheTolerance) {
     nearest = std::min(nearest, (q[k - 1] + t * d - Vec2(10, 5)).norm());
   }
   EXPECT_LE(nearest, 0.01);
+}
+
+// A curve through a point at infinity (a corrupt file's control point)
+// flattens to the segment cap, not to undefined behaviour (UBSan: the
+// segment count was an infinite double cast to int; fuzz_garmentcode).
+TEST(Curves, AControlPointAtInfinityGivesTheSegmentCap) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(flatten_quadratic({0, 0}, {inf, 1}, {20, 0}, 0.01).size(), 4096u);
+  EXPECT_EQ(flatten_cubic({0, 0}, {1e308, 1e308}, {-1e308, 1e308}, {20, 0}, 0.01).size(), 4096u);
+  EXPECT_LE(flatten_arc({0, 0}, {20, 0}, inf, false, true, 0.01).size(), 4096u);
 }
 
 TEST(Garment, SpansAndSeamsAreMeasuredAlongTheOutline) {

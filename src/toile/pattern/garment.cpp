@@ -136,12 +136,19 @@ void validate_garment(const Garment& garment, double tolerance_cm) {
 
 namespace {
 
+// ⌈n⌉ segments, from 1 to 4096; compared before the cast, since an infinite
+// or NaN n (a curve with a point at infinity) has no int value.
+int segment_count(double n) {
+  constexpr int kMaxSegments = 4096;
+  if (!(n < kMaxSegments)) return kMaxSegments;
+  return std::max(static_cast<int>(std::ceil(n)), 1);
+}
+
 // Segments for a curve whose second derivative is bounded by `curvature`
 // (|B''| ≤ curvature) so that the chord error stays below the tolerance:
 // error ≤ |B''| / (8 n²).
 int segments_for(double second_derivative, double tolerance_cm) {
-  const double n = std::sqrt(second_derivative / (8.0 * std::max(tolerance_cm, 1e-6)));
-  return std::clamp(static_cast<int>(std::ceil(n)), 1, 4096);
+  return segment_count(std::sqrt(second_derivative / (8.0 * std::max(tolerance_cm, 1e-6))));
 }
 
 }  // namespace
@@ -189,8 +196,7 @@ std::vector<Vec2> flatten_arc(const Vec2& p0, const Vec2& p1, double radius, boo
   if (!sweep && delta > 0) delta -= 2 * std::numbers::pi;
   // Chord error of an arc segment of angle θ: r(1 − cos(θ/2)).
   const double max_angle = 2.0 * std::acos(std::clamp(1.0 - tolerance_cm / r, -1.0, 1.0));
-  const int n =
-      std::clamp(static_cast<int>(std::ceil(std::abs(delta) / std::max(max_angle, 1e-6))), 1, 4096);
+  const int n = segment_count(std::abs(delta) / std::max(max_angle, 1e-6));
   std::vector<Vec2> pts;
   for (int k = 1; k < n; ++k) {
     const double a = a0 + delta * k / n;

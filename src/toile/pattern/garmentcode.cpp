@@ -46,9 +46,13 @@ Units read_units(const JsonValue& root) {
 // + v·perp(end − start), perp(dx, dy) = (−dy, dx)) or absolute, in file units.
 Vec2 control_point(const JsonValue& v, const Vec2& p0, const Vec2& p1, const Units& units) {
   const Vec2 uv = v.vec2("a control point [u, v]");
-  if (units.absolute_controls) return units.cm_per_unit * uv;
   const Vec2 d = p1 - p0;
-  return p0 + uv.x() * d + uv.y() * Vec2(-d.y(), d.x());
+  const Vec2 p = units.absolute_controls ? Vec2(units.cm_per_unit * uv)
+                                         : Vec2(p0 + uv.x() * d + uv.y() * Vec2(-d.y(), d.x()));
+  if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kMaxCoordinateCm) {
+    v.fail("the control point lies beyond ±1 km");
+  }
+  return p;
 }
 
 // The points of an edge from p0 to p1 (cm), after p0, p1 included.
@@ -75,7 +79,9 @@ std::vector<Vec2> edge_points(const Vec2& p0, const Vec2& p1,
   if (type.j() == "circle") {
     params.expect(params.j().is_array() && params.j().size() == 3, "[radius, large_arc, right]");
     const double radius = params.at(0).number() * units.cm_per_unit;
-    if (!(radius > 0)) params.at(0).fail("expected a positive radius");
+    if (!(radius > 0 && radius <= kMaxCoordinateCm)) {
+      params.at(0).fail("expected a positive radius up to 1 km");
+    }
     // `right`: the arc bulges to the right of the edge's direction (its
     // midpoint's relative v < 0 in GarmentCode's CircleEdge), which with
     // y up is SVG's sweep flag: counter-clockwise about the centre.
