@@ -2,11 +2,9 @@
 // `toile drape` drafts it, drapes on the built-in avatar and on every real
 // body with no particle inside the body, every seam closed below 1 mm, at
 // rest, where a garment belongs (not a heap on the head), and with the
-// 99th-percentile strain below 10%. The bodices do not all meet that last
-// bound yet: the dress measures 0.09–0.11 and the T-shirt 0.06–0.17
-// (docs/benchmarks.md, "Draping"), so their bound here is one they meet (0.20),
-// to catch regressions. Slow (a dozen whole drapes): labelled `slow`, run by
-// the dev build only.
+// 99th-percentile strain below 10% (they measure 0.01–0.08: docs/benchmarks.md,
+// "Draping"). Slow (a dozen whole drapes): labelled `slow`, run by the dev
+// build only.
 
 #include <gtest/gtest.h>
 
@@ -50,9 +48,9 @@ TEST_P(DrapeMatrix, ClosedOutsideAndUnstrained) {
   EXPECT_LT(r.report.seam_gap_max_mm, 1.0);
   EXPECT_EQ(r.report.penetrating_particles, 0)
       << "deepest " << r.report.penetration_max_mm << " mm";
-  const bool skirt = garment_name.find("skirt") != std::string::npos;
-  EXPECT_LT(r.report.strain_p99, skirt ? 0.10 : 0.20);
+  EXPECT_LT(r.report.strain_p99, 0.10);
   EXPECT_TRUE(r.report.at_rest) << "max speed " << r.report.max_speed << " m/s";
+  const bool skirt = garment_name.find("skirt") != std::string::npos;
   // Worn: a skirt spans the hips, a bodice hangs from the shoulders past the
   // waist; nothing rises more than 2 cm above the neck's narrowest section
   // (a crew neckline's back sits at the neck's base, just below it; a heap

@@ -97,7 +97,18 @@ TEST(SampleGarments, AllValidateWithMatchingSeamsAndDiscretise) {
   for (const std::string& name : sample_garment_names()) {
     const Garment g = make_sample_garment(name);
     SCOPED_TRACE(name);
-    EXPECT_NO_THROW(validate_garment(g, 0.5));
+    EXPECT_NO_THROW(validate_garment(g, std::numeric_limits<double>::infinity()));
+    // Every seam's sides match, but a bodice's side seams: there the front
+    // is longer by its bust length (the dress 4 cm, the T-shirt 3), eased
+    // into the back.
+    for (const Seam& seam : g.seams) {
+      SCOPED_TRACE(seam.name);
+      const SeamCheck c = check_seam(g, seam);
+      const bool bodice_side = name != "straight_skirt" && name != "aline_skirt" &&
+                               seam.name.find("_side-") != std::string::npos;
+      const double ease = !bodice_side ? 0.0 : name == "sleeveless_dress" ? 4.0 : 3.0;
+      EXPECT_NEAR(c.length_a_cm - c.length_b_cm, ease, 0.5);
+    }
     EXPECT_FALSE(g.constraints.empty());
     for (const Piece& p : g.pieces) {
       EXPECT_TRUE(p.arrangement.has_value());

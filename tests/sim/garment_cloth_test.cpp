@@ -47,20 +47,37 @@ TEST(GarmentCloth, SeamPairsJoinTheSidesThatTheSeamNames) {
   const Garment dress = make_sample_garment("sleeveless_dress");
   const ClothModel model = garment_cloth(dress, 2.0, cylinder_placement);
   // Every seam pair joins the front (piece 0) to the back (piece 1). The
-  // side seams pair particles at nearly the same height; the shoulder seams
-  // (both pieces' shoulders run from the shoulder point to the neck) pair a
-  // front point with the back point mirrored about the centre line, x ↦ 2c − x.
-  const double centre = 30;  // the dress's centre line: (hip + 4) / 4 + 5 cm
+  // side seams pair particles at the same fraction of their lengths (the
+  // front's is 4 cm longer, its bust length, spread along the seam); the
+  // shoulder seams (both pieces' shoulders run from the shoulder point to
+  // the neck, 4 cm higher on the front) pair a front point with the back
+  // point mirrored about the centre lines, x − c_front ↦ c_back − x.
+  const double back_centre = 30;                // (hip + 4) / 4 + 5 cm
+  const double front_centre = back_centre + 1;  // the front is 2 cm wider
+  // The side seams' tops: the underarm ends of the front's right side and
+  // the back's left side.
+  auto underarm = [](const Piece& piece, const std::string& edge, bool at_end) {
+    for (const NamedEdge& e : piece.edges)
+      if (e.name == edge)
+        return piece.outline[static_cast<std::size_t>(at_end ? e.span.to : e.span.from)].y();
+    ADD_FAILURE() << piece.name << " has no edge " << edge;
+    return 1.0;
+  };
+  const double front_side = underarm(dress.pieces[0], "right_side", true);
+  const double back_side = underarm(dress.pieces[1], "left_side", false);
   int side = 0, shoulder = 0;
   for (const SeamPair& p : model.seams) {
     EXPECT_NE(model.piece[p.a], model.piece[p.b]);
-    const Vec2 a = model.uv_cm[p.a], b = model.uv_cm[p.b];
-    if (a.y() < 90) {
-      EXPECT_NEAR(a.y(), b.y(), 2.5);
+    const bool a_front = model.piece[p.a] == 0;
+    const Vec2 a = model.uv_cm[a_front ? p.a : p.b], b = model.uv_cm[a_front ? p.b : p.a];
+    if (a.y() < front_side + 1) {
+      EXPECT_NEAR(a.y() / front_side, b.y() / back_side, 0.03)
+          << a.transpose() << " / " << b.transpose();
       ++side;
     } else {
-      EXPECT_NEAR(a.x(), 2 * centre - b.x(), 1.5) << a.transpose() << " / " << b.transpose();
-      EXPECT_NEAR(a.y(), b.y(), 1.0);
+      EXPECT_NEAR(a.x() - front_centre, back_centre - b.x(), 1.5)
+          << a.transpose() << " / " << b.transpose();
+      EXPECT_NEAR(a.y() - 4, b.y(), 1.0);
       ++shoulder;
     }
   }

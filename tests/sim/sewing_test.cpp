@@ -216,5 +216,43 @@ TEST(SeamCapture, HoldsNearPairsClosed) {
   }
 }
 
+// Four pieces meeting at one corner (an underarm: front, back and a
+// sleeve's two underarm edges), their corners 8 mm from where they meet and
+// paired round in a cycle. Closed pair by pair, each pair's closing opened
+// the next; captured as one knot, all four meet in one substep, at their
+// centre of mass.
+TEST(SeamCapture, ClosesACornerOfFourPiecesAtOnce) {
+  GridClothSpec spec;
+  spec.columns = spec.rows = 3;
+  spec.width = spec.height = 0.04;
+  const double gap = 0.008;
+  ClothModel model;
+  std::vector<int> corner;
+  int piece = 0;
+  for (const double sx : {-1.0, 1.0}) {
+    for (const double sy : {-1.0, 1.0}) {
+      // Each piece's corner nearest the origin, (gap, gap) from it diagonally.
+      spec.origin = Eigen::Vector3d(sx < 0 ? -gap - 0.04 : gap, sy < 0 ? -gap - 0.04 : gap, 0.0);
+      spec.piece = piece++;
+      const int first = append_piece(model, make_grid_cloth(spec));
+      corner.push_back(first + (sy < 0 ? 2 * 3 : 0) + (sx < 0 ? 2 : 0));
+    }
+  }
+  for (const int c : corner) EXPECT_NEAR(model.positions[c].norm(), std::sqrt(2.0) * gap, 1e-12);
+  model.seams = {{corner[0], corner[1]},
+                 {corner[1], corner[3]},
+                 {corner[3], corner[2]},
+                 {corner[2], corner[0]}};
+  SolverSettings settings;
+  settings.substeps = 1;
+  settings.seam_capture = 0.03;
+  settings.gravity = Eigen::Vector3d::Zero();
+  settings.seam_stiffness = 1e-4;  // N/m: all but no pull
+  ClothSolver solver(with_seam_springs(model), fabric_preset("cotton_shirting"), settings);
+  solver.step(kUnloadPhase);
+  EXPECT_LT(max_seam_gap(solver.state().positions, model.seams), 1e-12);
+  EXPECT_LT(solver.state().positions[corner[0]].norm(), 1e-9);  // the four corners' centre
+}
+
 }  // namespace
 }  // namespace toile

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <numeric>
 #include <unordered_map>
 #include <utility>
+
+#include "toile/disjoint_sets.hpp"
 
 namespace toile {
 namespace {
@@ -137,14 +138,6 @@ class TetrahedraPolygonizer {
   std::unordered_map<uint64_t, int> vertex_of_edge_;
 };
 
-int find_root(std::vector<int>& parent, int v) {
-  while (parent[static_cast<size_t>(v)] != v) {
-    parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
-    v = parent[static_cast<size_t>(v)];
-  }
-  return v;
-}
-
 }  // namespace
 
 TriangleMesh polygonize(const ScalarGrid& grid) {
@@ -153,23 +146,19 @@ TriangleMesh polygonize(const ScalarGrid& grid) {
 
 void keep_largest_component(TriangleMesh& mesh) {
   const size_t n = mesh.positions.size();
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets components(static_cast<int>(n));
   for (const auto& t : mesh.triangles)
-    for (int c = 1; c < 3; ++c) {
-      const int a = find_root(parent, t[0]), b = find_root(parent, t[static_cast<size_t>(c)]);
-      if (a != b) parent[static_cast<size_t>(a)] = b;
-    }
+    for (int c = 1; c < 3; ++c) components.join(t[0], t[static_cast<size_t>(c)]);
   std::vector<int> triangles_of_root(n, 0);
   for (const auto& t : mesh.triangles)
-    ++triangles_of_root[static_cast<size_t>(find_root(parent, t[0]))];
+    ++triangles_of_root[static_cast<size_t>(components.find(t[0]))];
   const int largest =
       static_cast<int>(std::max_element(triangles_of_root.begin(), triangles_of_root.end()) -
                        triangles_of_root.begin());
   std::vector<int> new_index(n, -1);
   TriangleMesh kept;
   for (const auto& t : mesh.triangles) {
-    if (find_root(parent, t[0]) != largest) continue;
+    if (components.find(t[0]) != largest) continue;
     std::array<int, 3> r{};
     for (size_t c = 0; c < 3; ++c) {
       int& index = new_index[static_cast<size_t>(t[c])];

@@ -54,11 +54,13 @@ struct DrapeSettings {
   /// Substeps per step while settling (at least solver.substeps). At rest,
   /// XPBD with one iteration per substep leaves each spring of a hanging
   /// column stretched by about 2 h² g per particle hanging below it (h the
-  /// substep): for a dress of 50 rows at 2 cm, 14% at 10 substeps of 1/60 s
-  /// and 0.9% at 40, where its stretch under its own weight is 0.4%. Sewing
+  /// substep): for a dress of 50 rows at 2 cm, 14% at 10 substeps of 1/60 s,
+  /// 0.9% at 40 and 0.4% at 60, where its stretch under its own weight is
+  /// 0.4%. Where the whole dress hangs from its shoulders, 40 left 1–2% of
+  /// the springs past 10%; 60 settle as fast (fewer steps to rest). Sewing
   /// needs no such accuracy, and its seam springs, stiff for the small
   /// particles, would move them faster at small substeps.
-  int settle_substeps = 40;
+  int settle_substeps = 60;
   SewingSettings sewing;
   /// m: while sewing, seam pairs closer than this are held closed
   /// (SolverSettings::seam_capture). On a body, cloth pressed against it

@@ -241,12 +241,17 @@ BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
       fail(piece, "the body has no landmark '" + arr.landmark + "'");
     const PieceBox box = box_of(piece);
     if (const auto side = arm_side(arr.landmark)) {
+      // Along the upper arm: from the shoulder joint (halfway from the
+      // shoulder point down to the armpit) to the elbow. Not along the
+      // forearm: a body whose elbows bend (MakeHuman's forearms point
+      // forward) would get a sleeve round nothing, which sews shut above
+      // the arm.
       const Eigen::Vector3d shoulder = lm.at("shoulder_" + *side);
+      const Eigen::Vector3d joint = 0.5 * (shoulder + lm.at("armpit_" + *side));
       const Eigen::Vector3d elbow = lm.at("elbow_" + *side);
-      const Eigen::Vector3d wrist = lm.at("wrist_" + *side);
       ArmWrap w;
-      w.along = (wrist - elbow).normalized();
-      w.origin = elbow + (shoulder - elbow).dot(w.along) * w.along;
+      w.along = (elbow - joint).normalized();
+      w.origin = joint + (shoulder - joint).dot(w.along) * w.along;
       // "Up" round the arm: the part of the vertical across the arm; the
       // outward horizontal for an arm that hangs straight down.
       Eigen::Vector3d reference = Eigen::Vector3d::UnitY();

@@ -4,35 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 #include <sstream>
 
+#include "toile/disjoint_sets.hpp"
 #include "toile/mesh/mesh_io.hpp"
 #include "toile/mesh/weld.hpp"
 
 namespace toile {
 namespace {
-
-/// Disjoint sets with path halving (Tarjan 1975, "Efficiency of a good but
-/// not linear set union algorithm").
-class DisjointSets {
- public:
-  explicit DisjointSets(int n) : parent_(static_cast<std::size_t>(n)) {
-    std::iota(parent_.begin(), parent_.end(), 0);
-  }
-  int find(int a) {
-    while (parent_[static_cast<std::size_t>(a)] != a) {
-      auto& p = parent_[static_cast<std::size_t>(a)];
-      p = parent_[static_cast<std::size_t>(p)];
-      a = p;
-    }
-    return a;
-  }
-  void join(int a, int b) { parent_[static_cast<std::size_t>(find(a))] = find(b); }
-
- private:
-  std::vector<int> parent_;
-};
 
 std::string with_count(int n, const std::string& singular, const std::string& plural) {
   return std::to_string(n) + " " + (n == 1 ? singular : plural);

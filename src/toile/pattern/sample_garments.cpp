@@ -106,34 +106,48 @@ Garment skirt(const std::string& name, const Measurements& m, bool a_line) {
   return g;
 }
 
+// The cut of a bodice front or back (cm): its length at the centre, its
+// half-widths at the hem, hips, waist and bust, the neckline's drop, how far
+// below the measured armhole depth the armhole ends, and the bust length:
+// how much longer a front is between its underarm and its waist than the
+// back it is sewn to. A dartless front needs that length over the bust
+// (a bust dart would take it out at the side seam); the back's side seam
+// takes it in as ease, a few centimetres over 40 or more, within a seam's
+// gather (drape's check allows 10%).
+struct BodiceCut {
+  double length = 0, half_hem = 0, half_hip = 0, half_waist = 0, half_bust = 0;
+  double neck_drop = 0, armhole_drop = 0, bust_length = 0;
+};
+
 // A bodice front or back (y up from the hem, centre line at x = half_hem):
-// hem, sides, armholes, shoulders and neckline. The armhole ends
-// `armhole_drop` cm below the measured armhole depth.
-Piece bodice(const std::string& name, PieceSide side, const Measurements& m, double length,
-             double half_hem, double half_hip, double half_waist, double half_bust,
-             double neck_drop, double armhole_drop) {
-  const double c = half_hem;
-  const double underarm = length - m.armhole_depth - armhole_drop;
-  const double waist_y = length - m.waist_length;
+// hem, sides, armholes, shoulders and neckline. The shoulders end at the
+// measured shoulder points (a tape across the back): cut in by 1.5 cm, the
+// back was narrower than the body across the shoulder blades and stretched
+// there by 10% (docs/benchmarks.md, "Draping").
+Piece bodice(const std::string& name, PieceSide side, const Measurements& m, const BodiceCut& cut) {
+  const double length = cut.length + cut.bust_length;
+  const double c = cut.half_hem;
+  const double underarm = length - m.armhole_depth - cut.armhole_drop;
+  const double waist_y = length - m.waist_length - cut.bust_length;
   const double hip_y = waist_y - m.waist_to_hip;
-  const double half_shoulder = m.shoulder_width / 2 - 1.5;
+  const double half_shoulder = m.shoulder_width / 2;
   const double half_neck = m.neck / 6 + 1;
   const double shoulder_y = length - m.shoulder_slope;
-  std::vector<Vec2> right_side{{c + half_bust, underarm}};
-  if (waist_y > 0) right_side.insert(right_side.begin(), Vec2(c + half_waist, waist_y));
-  if (hip_y > 0) right_side.insert(right_side.begin(), Vec2(c + half_hip, hip_y));
+  std::vector<Vec2> right_side{{c + cut.half_bust, underarm}};
+  if (waist_y > 0) right_side.insert(right_side.begin(), Vec2(c + cut.half_waist, waist_y));
+  if (hip_y > 0) right_side.insert(right_side.begin(), Vec2(c + cut.half_hip, hip_y));
   Outline o(Vec2(0, 0));
   o.line("hem", {{2 * c, 0}});
   o.line("right_side", right_side);
   o.curve("right_armhole", {c + half_shoulder, underarm + 4}, {c + half_shoulder, shoulder_y});
   o.line("right_shoulder", {{c + half_neck, length}});
-  o.curve("neck_right", {c + half_neck - 0.5, length - neck_drop}, {c, length - neck_drop});
-  o.curve("neck_left", {c - half_neck + 0.5, length - neck_drop}, {c - half_neck, length});
+  o.curve("neck_right", {c + half_neck - 0.5, length - cut.neck_drop}, {c, length - cut.neck_drop});
+  o.curve("neck_left", {c - half_neck + 0.5, length - cut.neck_drop}, {c - half_neck, length});
   o.line("left_shoulder", {{c - half_shoulder, shoulder_y}});
-  o.curve("left_armhole", {c - half_shoulder, underarm + 4}, {c - half_bust, underarm});
+  o.curve("left_armhole", {c - half_shoulder, underarm + 4}, {c - cut.half_bust, underarm});
   std::vector<Vec2> left_side;
-  if (waist_y > 0) left_side.emplace_back(c - half_waist, waist_y);
-  if (hip_y > 0) left_side.emplace_back(c - half_hip, hip_y);
+  if (waist_y > 0) left_side.emplace_back(c - cut.half_waist, waist_y);
+  if (hip_y > 0) left_side.emplace_back(c - cut.half_hip, hip_y);
   return o.close(name, "left_side", side, left_side);
 }
 
@@ -164,12 +178,23 @@ Garment sleeveless_dress(const Measurements& m) {
   const double length = m.waist_length + m.waist_to_knee;
   for (const PieceSide side : {PieceSide::kFront, PieceSide::kBack}) {
     const bool front = side == PieceSide::kFront;
-    // A semi-fitted dress: 10 cm of ease at the bust and the armhole 1 cm
-    // below the block's. With the 6 cm of a fitted block and no darts, the
-    // drape stretched the front across the bust and the back across the
-    // shoulder blades by 10% (docs/benchmarks.md, "Draping").
-    Piece p = bodice(front ? "front" : "back", side, m, length, (m.hip + 4) / 4 + 5,
-                     (m.hip + 4) / 4, (m.waist + 4) / 4, (m.bust + 10) / 4, front ? 8 : 2, 1);
+    // A semi-fitted dress: 12 cm of ease at the bust, the front 2 cm wider
+    // than the back (a bust takes more width in front than a back does),
+    // 4 cm of bust length, and the armhole 1 cm below the block's. With the
+    // 6 cm of a fitted block, no bust length and the front as wide as the
+    // back, the drape stretched the front across the bust and down over it
+    // by 10% (docs/benchmarks.md, "Draping").
+    const double wider = front ? 1 : 0;
+    BodiceCut cut;
+    cut.length = length;
+    cut.half_hem = (m.hip + 4) / 4 + 5 + wider;
+    cut.half_hip = (m.hip + 4) / 4 + wider;
+    cut.half_waist = (m.waist + 4) / 4 + wider;
+    cut.half_bust = (m.bust + 10) / 4 + wider;
+    cut.neck_drop = front ? 8 : 2;
+    cut.armhole_drop = 1;
+    cut.bust_length = front ? 4 : 0;
+    Piece p = bodice(front ? "front" : "back", side, m, cut);
     p.arrangement = around("bust", side, m.bust / (2 * std::numbers::pi) + 4);
     g.pieces.push_back(p);
   }
@@ -207,16 +232,27 @@ Piece sleeve(const std::string& name, const Measurements& m, double armhole_leng
 Garment tshirt(const Measurements& m) {
   Garment g;
   g.name = "tshirt";
-  const double length = 65, half = m.bust / 4 + 3;
   for (const PieceSide side : {PieceSide::kFront, PieceSide::kBack}) {
-    // The armhole 4 cm below the block's, as a T-shirt's is: deep enough
-    // for the roomy sleeve's cap to rise over the shoulder.
-    Piece p = bodice(side == PieceSide::kFront ? "front" : "back", side, m, length, half, half,
-                     half, half, side == PieceSide::kFront ? 7 : 2, 4);
+    const bool front = side == PieceSide::kFront;
+    // A relaxed fit: 18 cm of ease, the front 2 cm wider than the back and
+    // 3 cm longer over the bust (as the dress's), and the armhole 4 cm below
+    // the block's, as a T-shirt's is: deep enough for the roomy sleeve's cap
+    // to rise over the shoulder.
+    const double half = m.bust / 4 + (front ? 5 : 4);
+    BodiceCut cut;
+    cut.length = 65;
+    cut.half_hem = cut.half_hip = cut.half_waist = cut.half_bust = half;
+    cut.neck_drop = front ? 7 : 2;
+    cut.armhole_drop = 4;
+    cut.bust_length = front ? 3 : 0;
+    Piece p = bodice(front ? "front" : "back", side, m, cut);
     p.arrangement = around("bust", side, m.bust / (2 * std::numbers::pi) + 4);
     g.pieces.push_back(p);
   }
-  const double armhole = span_length(g.pieces[0], edge(g.pieces[0], "right_armhole"));
+  // The front's armhole is a little longer than the back's (the front is
+  // wider at the bust): each cap half takes their mean.
+  const double armhole = 0.5 * (span_length(g.pieces[0], edge(g.pieces[0], "right_armhole")) +
+                                span_length(g.pieces[1], edge(g.pieces[1], "left_armhole")));
   for (const char* arm : {"left_sleeve", "right_sleeve"}) {
     Piece p = sleeve(arm, m, armhole);
     const bool left = std::string(arm) == "left_sleeve";

@@ -4,11 +4,13 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "toile/disjoint_sets.hpp"
 #include "toile/error.hpp"
 #include "toile/sim/constraints.hpp"
 #include "toile/sim/spring_coloring.hpp"
@@ -82,9 +84,24 @@ ClothSolver::ClothSolver(const ClothModel& model, const FabricProperties& fabric
 
   // Springs without stiffness (a fabric without bending rigidity) are left out.
   std::vector<Spring> active;
+  DisjointSets knots(model.particle_count());
   for (const Spring& s : model.springs) {
     if (spring_stiffness(s, fabric, settings.seam_stiffness) > 0.0) active.push_back(s);
-    if (s.kind == SpringKind::kSeam) seams_.push_back({s.a, s.b});
+    if (s.kind == SpringKind::kSeam) knots.join(s.a, s.b);
+  }
+  {
+    std::map<int, std::size_t> knot_of_root;
+    for (const Spring& s : model.springs) {
+      if (s.kind != SpringKind::kSeam) continue;
+      const auto [it, added] = knot_of_root.try_emplace(knots.find(s.a), seam_knots_.size());
+      if (added) seam_knots_.emplace_back();
+      SeamKnot& knot = seam_knots_[it->second];
+      knot.links.emplace_back(s.a, s.b);
+      for (const int p : {s.a, s.b}) {
+        if (std::find(knot.particles.begin(), knot.particles.end(), p) == knot.particles.end())
+          knot.particles.push_back(p);
+      }
+    }
   }
   const std::vector<int> colors = color_springs(active, model.particle_count());
   const int color_count = colors.empty() ? 0 : *std::max_element(colors.begin(), colors.end()) + 1;
@@ -228,11 +245,30 @@ void ClothSolver::close_captured_seams() {
   if (settings_.seam_capture == 0.0) return;
   const double capture2 = settings_.seam_capture * settings_.seam_capture;
   auto& x = state_.positions;
-  for (const SeamLink& s : seams_) {  // in order: pairs sharing a particle (corners) chain
-    const double wa = weights_[s.a], wb = weights_[s.b];
-    if (wa + wb == 0.0 || (x[s.b] - x[s.a]).squaredNorm() >= capture2) continue;
-    const Eigen::Vector3d middle = (wa * x[s.b] + wb * x[s.a]) / (wa + wb);
-    x[s.a] = x[s.b] = middle;
+  for (const SeamKnot& knot : seam_knots_) {
+    bool captured = true;
+    for (const auto& [a, b] : knot.links)
+      captured = captured && (x[b] - x[a]).squaredNorm() < capture2;
+    if (!captured) continue;
+    // All of a knot at once, at its centre of mass (a held particle's place
+    // when one is held): closed pair by pair, a corner where four pieces
+    // meet was left a few millimetres open, each pair's closing opening the
+    // next (docs/benchmarks.md, "Draping").
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero(), held = Eigen::Vector3d::Zero();
+    double mass = 0.0;
+    int held_count = 0;
+    for (const int p : knot.particles) {
+      if (weights_[p] == 0.0) {
+        held += x[p];
+        ++held_count;
+      } else {
+        sum += x[p] / weights_[p];
+        mass += 1.0 / weights_[p];
+      }
+    }
+    if (held_count > 1) continue;  // two held points: nothing may move them together
+    const Eigen::Vector3d centre = held_count == 1 ? held : Eigen::Vector3d(sum / mass);
+    for (const int p : knot.particles) x[p] = centre;
   }
 }
 

@@ -6,6 +6,7 @@
 // constraints → correct lengths → collide → update velocities.
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -130,8 +131,11 @@ class ClothSolver {
     double alpha_tilde;  // XPBD: compliance / h² = 1 / (stiffness · h²) (1/kg)
     bool limited;        // structural: subject to Provot's correction
   };
-  struct SeamLink {
-    int a, b;
+  // The particles of a chain of seam pairs, which all become one point: two
+  // for most, three or four where pieces meet at a corner (an underarm).
+  struct SeamKnot {
+    std::vector<int> particles;
+    std::vector<std::pair<int, int>> links;  // its seam pairs
   };
 
   void accumulate_spring_forces();
@@ -152,8 +156,8 @@ class ClothSolver {
   double damping_;                     // s (Rayleigh)
   std::vector<SolverSpring> springs_;  // sorted by colour
   std::vector<std::size_t>
-      color_begin_;              // springs_ of colour c: [color_begin_[c], color_begin_[c + 1])
-  std::vector<SeamLink> seams_;  // the seam springs' particles
+      color_begin_;  // springs_ of colour c: [color_begin_[c], color_begin_[c + 1])
+  std::vector<SeamKnot> seam_knots_;  // the seam springs' particles
   std::vector<ConstraintTarget> constraints_;
   std::vector<const Collider*> colliders_;
   ClothState state_, last_good_;

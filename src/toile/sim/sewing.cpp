@@ -1,36 +1,13 @@
 #include "toile/sim/sewing.hpp"
 
 #include <algorithm>
-#include <numeric>
 #include <set>
 #include <utility>
 
+#include "toile/disjoint_sets.hpp"
 #include "toile/error.hpp"
 
 namespace toile {
-
-namespace {
-
-// Union–find over particles, so that chains of seam pairs weld into one.
-class Welds {
- public:
-  explicit Welds(int n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  int root(int i) {
-    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
-    return i;
-  }
-  // The lower index becomes the root, so a weld keeps its lowest member's data.
-  void join(int a, int b) {
-    a = root(a);
-    b = root(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<int> parent_;
-};
-
-}  // namespace
 
 ClothModel with_seam_springs(const ClothModel& model) {
   ClothModel with_seams = model;
@@ -88,7 +65,7 @@ SewingReport sew(ClothModel& model, const FabricProperties& fabric, const Solver
 
 MergedCloth merge_sewn_pieces(const ClothModel& model) {
   const int n = model.particle_count();
-  Welds welds(n);
+  DisjointSets welds(n);
   for (const SeamPair& s : model.seams) welds.join(s.a, s.b);
 
   MergedCloth merged;
@@ -96,7 +73,7 @@ MergedCloth merge_sewn_pieces(const ClothModel& model) {
   merged.new_index.assign(n, -1);
   std::vector<int> members;  // particles welded into each new one
   for (int i = 0; i < n; ++i) {
-    const int root = welds.root(i);
+    const int root = welds.find(i);
     if (root == i) {
       merged.new_index[i] = out.particle_count();
       out.positions.push_back(model.positions[i]);
