@@ -43,7 +43,8 @@ inline constexpr std::string_view kDefaultDrapeGarment = "sleeveless_dress";
 struct DrapeJob {
   std::string body, avatar, landmarks;  ///< no body file: the avatar (default size)
   ImportOptions import_options;
-  std::string pattern, garment, fabric;  ///< no pattern: the built-in sample `garment`
+  std::string pattern, garment, fabric;    ///< no pattern: the built-in sample `garment`
+  std::vector<std::string> piece_fabrics;  ///< PIECE=FABRIC: a piece's own fabric
   std::string catalog;  ///< for style:/fabric: references; empty: the default catalog
   double grid_cm = 2.0;
   PlacementMode placement = PlacementMode::kPattern;

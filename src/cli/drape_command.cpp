@@ -176,6 +176,16 @@ int run_drape(const DrapeJob& job) {
                              : !garment.fabric.empty() ? garment.fabric
                                                        : std::string("cotton_shirting");
   settings.fabric = drape_fabric(fabric, job.catalog);
+  std::map<std::string, std::string> piece_fabric_names;
+  for (const std::string& assignment : job.piece_fabrics) {
+    const std::size_t eq = assignment.find('=');
+    if (eq == 0 || eq == std::string::npos || eq + 1 == assignment.size()) {
+      throw UsageError("--piece-fabric: expected PIECE=FABRIC, got '" + assignment + "'");
+    }
+    const std::string piece = assignment.substr(0, eq), name = assignment.substr(eq + 1);
+    settings.piece_fabrics[piece] = drape_fabric(name, job.catalog);
+    piece_fabric_names[piece] = name;
+  }
 
   DrapeResult result;
   {
@@ -197,6 +207,7 @@ int run_drape(const DrapeJob& job) {
     j["garment"] = garment.name;
     j["body"] = body.source;
     j["fabric"] = fabric;
+    if (!piece_fabric_names.empty()) j["piece_fabrics"] = piece_fabric_names;
     j["grid_cm"] = job.grid_cm;
     write_file_atomically(job.report, j.dump(2) + "\n");
   }
@@ -251,6 +262,9 @@ Runner add_drape_command(CLI::App& app) {
   cmd->add_option("--fabric", job->fabric,
                   "Fabric preset, or fabric:NAME from the catalog (the garment's, or "
                   "cotton_shirting)");
+  cmd->add_option("--piece-fabric", job->piece_fabrics,
+                  "A piece's own fabric, PIECE=FABRIC (a preset or fabric:NAME), repeatable; the "
+                  "other pieces wear --fabric");
   add_catalog_option(*cmd, job->catalog);
   cmd->add_option("--grid", job->grid_cm, "Particle spacing (cm)")
       ->check(finite_range(0.25, 10.0))

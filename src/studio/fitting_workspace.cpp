@@ -142,10 +142,6 @@ void FittingWorkspace::build_ui() {
   });
   garment_form->addRow(tr("Piece"), piece_box_);
   garment_form->addRow(tr("Its fabric"), piece_fabric_box_);
-  physics_label_ = new QLabel;
-  physics_label_->setObjectName("muted");
-  physics_label_->setWordWrap(true);
-  garment_form->addRow(physics_label_);
   side->addWidget(garment_group);
 
   auto* sim_group = new QGroupBox(tr("Simulation"));
@@ -405,10 +401,6 @@ void FittingWorkspace::set_piece_fabric(const std::string& piece, const std::str
   emit piece_fabrics_changed(piece_fabrics_);
 }
 
-std::string FittingWorkspace::physics_fabric() const {
-  return dominant_fabric(garment_, piece_fabrics_, fabric_);
-}
-
 void FittingWorkspace::refresh_pieces() {
   const QString current = piece_box_->currentText();
   {
@@ -418,12 +410,6 @@ void FittingWorkspace::refresh_pieces() {
     piece_box_->setCurrentIndex(std::max(0, piece_box_->findText(current)));
   }
   emit piece_box_->currentIndexChanged(piece_box_->currentIndex());
-  bool own = false;
-  for (const Piece& p : garment_.pieces) own |= piece_fabrics_.count(p.name) > 0;
-  physics_label_->setText(
-      own ? tr("Simulated as %1: the largest piece's fabric (the solver takes one per garment)")
-                .arg(QString::fromStdString(physics_fabric()))
-          : QString());
 }
 
 // ---- simulation ------------------------------------------------------------
@@ -446,7 +432,8 @@ void FittingWorkspace::reset() {
 void FittingWorkspace::start_run(DrapeStage stage) {
   DrapeSettings settings;
   try {
-    settings.fabric = fabric_preset(physics_fabric());
+    settings.fabric = fabric_preset(fabric_);
+    settings.piece_fabrics = piece_physics(garment_, piece_fabrics_);
   } catch (const InputError& e) {
     emit error(tr("Fabric"), QString::fromUtf8(e.what()));
     return;

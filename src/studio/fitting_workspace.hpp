@@ -59,8 +59,8 @@ class FittingWorkspace : public QWidget {
   /// The garment's fabric: what every piece without one of its own wears.
   void set_fabric(const std::string& preset);
   /// A piece's own fabric preset (empty: the garment's again). Shown at
-  /// once: the piece wears the preset's swatch; the simulation uses the
-  /// largest piece's fabric (dominant_fabric).
+  /// once: the piece wears the preset's swatch; the next simulation drapes
+  /// the piece in the preset's physics.
   void set_piece_fabric(const std::string& piece, const std::string& preset);
   const PieceFabrics& piece_fabrics() const { return piece_fabrics_; }
   /// Whether the garment is the pattern workspace's (Drape), which then
@@ -68,8 +68,6 @@ class FittingWorkspace : public QWidget {
   /// open_garment clear it.
   void mark_from_pattern() { from_pattern_ = true; }
   bool garment_from_pattern() const { return from_pattern_; }
-  /// The fabric the next simulation drapes in.
-  std::string physics_fabric() const;
 
   /// Starts draping (once the body is ready: it waits for one being made).
   void simulate();
@@ -118,7 +116,6 @@ class FittingWorkspace : public QWidget {
 
   QComboBox *avatar_box_ = nullptr, *garment_box_ = nullptr, *fabric_box_ = nullptr,
             *piece_box_ = nullptr, *piece_fabric_box_ = nullptr;
-  QLabel* physics_label_ = nullptr;
   QLabel *body_label_ = nullptr, *phase_label_ = nullptr, *gap_label_ = nullptr,
          *report_label_ = nullptr;
   QProgressBar* progress_ = nullptr;

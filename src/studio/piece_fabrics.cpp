@@ -76,18 +76,13 @@ std::string fabric_of(const PieceFabrics& fabrics, const std::string& piece,
   return it != fabrics.end() ? it->second : garment_fabric;
 }
 
-std::string dominant_fabric(const Garment& garment, const PieceFabrics& fabrics,
-                            const std::string& garment_fabric) {
-  const Piece* largest = nullptr;
-  double area = -1.0;
-  for (const Piece& p : garment.pieces) {
-    const double a = std::abs(outline_area(p.outline));
-    if (a > area) {
-      area = a;
-      largest = &p;
-    }
+std::map<std::string, FabricProperties> piece_physics(const Garment& garment,
+                                                      const PieceFabrics& fabrics) {
+  std::map<std::string, FabricProperties> physics;
+  for (const auto& [piece, preset] : fabrics) {
+    if (garment.find_piece(piece)) physics.emplace(piece, fabric_preset(preset));
   }
-  return largest ? fabric_of(fabrics, largest->name, garment_fabric) : garment_fabric;
+  return physics;
 }
 
 std::vector<render::SceneMesh> split_by_piece(const render::SceneMesh& whole,

@@ -2,8 +2,7 @@
 // A fabric per piece (issue 7, "fabric preset per piece"), GUI-free: which
 // preset each piece of a garment wears, the swatch the 3D view textures a
 // piece with, the garment's mesh split by piece so each piece wears its
-// own, the fabric the simulation uses (drape() takes one FabricProperties
-// for the whole cloth: the largest piece's), and the studio's side file
+// own, the fabrics the simulation drapes the pieces in, and the studio's side file
 // that keeps the choice beside a pattern file (docs/formats/studio-piece-fabrics.md),
 // as neither .cloth nor the pattern JSON has a fabric per piece.
 
@@ -17,6 +16,7 @@
 
 #include "toile/pattern/garment.hpp"
 #include "toile/render/scene_renderer.hpp"
+#include "toile/sim/fabric_properties.hpp"
 
 namespace toile::studio {
 
@@ -43,10 +43,11 @@ GarmentTexture preset_swatch(const std::string& preset);
 std::string fabric_of(const PieceFabrics& fabrics, const std::string& piece,
                       const std::string& garment_fabric);
 
-/// The fabric the simulation drapes the whole garment in: that of the piece
-/// with the largest area (the garment's fabric for an empty garment).
-std::string dominant_fabric(const Garment& garment, const PieceFabrics& fabrics,
-                            const std::string& garment_fabric);
+/// The physics of the pieces of `garment` that wear their own fabric, by
+/// piece name (DrapeSettings::piece_fabrics); a name that is no piece of the
+/// garment is left out. InputError for a fabric that is not a preset.
+std::map<std::string, FabricProperties> piece_physics(const Garment& garment,
+                                                      const PieceFabrics& fabrics);
 
 /// Splits a mesh by piece: `piece_of_vertex` gives each vertex's piece
 /// (0 .. pieces−1); a triangle goes to the largest piece index among its

@@ -261,6 +261,31 @@ TEST(Cli, DrapeRefusesBadBodiesAndPatternsAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_EQ(run("drape --avatar women-99 -o " + out).code, 1);
   EXPECT_EQ(run("drape --body a.obj --avatar women-38").code, 2);
+  // A piece's own fabric: malformed, an unknown fabric, a piece the garment lacks.
+  const Outcome no_piece = run("drape --piece-fabric =denim -o " + out);
+  EXPECT_EQ(no_piece.code, 2) << no_piece.output;
+  EXPECT_NE(no_piece.output.find("expected PIECE=FABRIC, got '=denim'"), std::string::npos)
+      << no_piece.output;
+  EXPECT_EQ(run("drape --piece-fabric front=tweed -o " + out).code, 1);
+  const Outcome sleeve = run("drape --piece-fabric sleeve=denim -o " + out);
+  EXPECT_EQ(sleeve.code, 1) << sleeve.output;
+  EXPECT_NE(sleeve.output.find("no piece 'sleeve' to wear denim"), std::string::npos)
+      << sleeve.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// A skirt whose back is denim: the report names it, and it drapes.
+TEST(Cli, DrapeDressesAPieceInItsOwnFabric) {
+  const test::TempDir dir;
+  const auto d = [&](const char* name) { return (dir.path() / name).string(); };
+  const Outcome r = run("drape --garment straight_skirt --grid 4 -q --piece-fabric back=denim -o " +
+                        d("out.glb") + " --report " + d("report.json"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto report = nlohmann::json::parse(slurp(dir.path() / "report.json"));
+  EXPECT_EQ(report["piece_fabrics"]["back"], "denim");
+  EXPECT_EQ(report["fabric"], "cotton_shirting");
+  EXPECT_TRUE(report["sewn"].get<bool>());
+  EXPECT_EQ(report["penetrating_particles"].get<int>(), 0);
 }
 
 }  // namespace

@@ -54,12 +54,35 @@ TEST(GridCloth, RestLengthsAndGrainFromUv) {
   EXPECT_TRUE(m.positions[8].isApprox(Eigen::Vector3d(0.4, 0.2, 0.0)));
 }
 
+// Two pieces side by side sharing no particle: each particle's mass comes
+// from its own piece's fabric.
+TEST(ClothState, MassIsEachPiecesDensity) {
+  GridClothSpec spec;
+  spec.columns = spec.rows = 5;
+  ClothModel m = make_grid_cloth(spec);
+  spec.origin = Eigen::Vector3d(2.0, 0.0, 0.0);
+  spec.piece = 1;
+  const int second = append_piece(m, make_grid_cloth(spec));
+  FabricProperties light = fabric_preset("cotton_shirting"), heavy = fabric_preset("denim");
+  light.areal_density = 100.0;
+  heavy.areal_density = 300.0;
+  const std::vector<double> masses = particle_masses(m, FabricsByPiece({light, heavy}));
+  for (int i = 0; i < second; ++i) EXPECT_NEAR(masses[second + i], 3.0 * masses[i], 1e-15) << i;
+  EXPECT_NEAR(std::accumulate(masses.begin(), masses.end(), 0.0), 0.1 + 0.3, 1e-12);
+  // Fabrics for two pieces do not cover a cloth of three; one fabric covers any.
+  EXPECT_THROW(FabricsByPiece({light, heavy}).validate(3), InputError);
+  EXPECT_THROW(FabricsByPiece(std::vector<FabricProperties>{}), InputError);
+  EXPECT_NO_THROW(FabricsByPiece(light).validate(3));
+}
+
 TEST(ClothState, MassIsDensityOverAreaShare) {
   GridClothSpec spec;  // 1 m square, 11 × 11 particles: 10 cm cells of 0.005 m² triangles
   spec.columns = 11;
   spec.rows = 11;
   const ClothModel m = make_grid_cloth(spec);
-  const std::vector<double> masses = particle_masses(m, 200.0);  // 0.2 kg/m²
+  FabricProperties f = fabric_preset("cotton_shirting");
+  f.areal_density = 200.0;  // 0.2 kg/m²
+  const std::vector<double> masses = particle_masses(m, f);
   EXPECT_NEAR(std::accumulate(masses.begin(), masses.end(), 0.0), 0.2, 1e-12);
   // An interior particle is a corner of six triangles: 6 · 0.005 / 3 = 0.01 m².
   EXPECT_NEAR(masses[5 * 11 + 5], 0.2 * 0.01, 1e-15);

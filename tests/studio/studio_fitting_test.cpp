@@ -395,10 +395,6 @@ class StudioFittingTest : public QObject {
              qPrintable(QString("%1 teal pixels behind").arg(garment_pixels(back))));
     QVERIFY2(indigo(back) < indigo(front) / 5,
              qPrintable(QString("%1 indigo pixels behind").arg(indigo(back))));
-    // The front and back are drafted alike: the larger (or the first) sets the physics.
-    const std::string physics = fitting()->physics_fabric();
-    QVERIFY(physics == "denim" || physics == "cotton_shirting");
-    QCOMPARE(physics, dominant_fabric(dress, fitting()->piece_fabrics(), "cotton_shirting"));
     // Back to the garment's fabric: no teal lost, no indigo left.
     fitting()->set_piece_fabric("front", "");
     view()->set_view(render::View::front);

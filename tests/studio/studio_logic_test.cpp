@@ -330,9 +330,13 @@ TEST(PieceFabrics, SwatchesDominantFabricAndTheSideFile) {
   g.pieces.push_back({"small", {{0, 0}, {10, 0}, {10, 10}}, PieceSide::kFront, 0, {}, {}, {}, {}});
   g.pieces.push_back(
       {"large", {{0, 0}, {50, 0}, {50, 50}, {0, 50}}, PieceSide::kBack, 0, {}, {}, {}, {}});
-  EXPECT_EQ(dominant_fabric(g, {}, "jersey_knit"), "jersey_knit");
-  EXPECT_EQ(dominant_fabric(g, {{"small", "denim"}}, "jersey_knit"), "jersey_knit");
-  EXPECT_EQ(dominant_fabric(g, {{"large", "denim"}}, "jersey_knit"), "denim");
+  EXPECT_TRUE(piece_physics(g, {}).empty());
+  // Only the pieces of the garment, each with its preset's physics.
+  const auto physics = piece_physics(g, {{"large", "denim"}, {"gone", "silk_charmeuse"}});
+  ASSERT_EQ(physics.size(), 1u);
+  EXPECT_EQ(physics.at("large").name, "denim");
+  EXPECT_EQ(physics.at("large").areal_density, fabric_preset("denim").areal_density);
+  EXPECT_THROW(piece_physics(g, {{"small", "tweed"}}), InputError);
   EXPECT_EQ(fabric_of({{"large", "denim"}}, "small", "silk_charmeuse"), "silk_charmeuse");
 
   test::TempDir tmp;

@@ -112,6 +112,24 @@ void throw_if_unstable(const StepReport& step, const char* phase) {
       "); try a smaller time step, more substeps or a coarser grid");
 }
 
+// Each piece's fabric: its own from settings.piece_fabrics, else the
+// garment's.
+FabricsByPiece piece_fabrics(const Garment& garment, const DrapeSettings& settings) {
+  if (settings.piece_fabrics.empty()) return settings.fabric;
+  for (const auto& [name, fabric] : settings.piece_fabrics) {
+    if (!garment.find_piece(name)) {
+      throw InputError("garment '" + garment.name + "' has no piece '" + name + "' to wear " +
+                       fabric.name);
+    }
+  }
+  std::vector<FabricProperties> by_piece;
+  for (const Piece& piece : garment.pieces) {
+    const auto own = settings.piece_fabrics.find(piece.name);
+    by_piece.push_back(own == settings.piece_fabrics.end() ? settings.fabric : own->second);
+  }
+  return FabricsByPiece(std::move(by_piece));
+}
+
 }  // namespace
 
 ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
@@ -138,8 +156,9 @@ ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
   report.notes.insert(report.notes.end(), placement.notes.begin(), placement.notes.end());
   report.notes.insert(report.notes.end(), body.warnings.begin(), body.warnings.end());
   ClothModel model = garment_cloth(garment, settings.grid_cm, placement.place);
-  add_constraint_points(model, garment, body,
-                        0.5 * settings.fabric.thickness + settings.collider.skin_offset);
+  add_constraint_points(
+      model, garment, body,
+      0.5 * piece_fabrics(garment, settings).thickest() + settings.collider.skin_offset);
   return model;
 }
 
@@ -181,22 +200,24 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   // Sewn frictionless, as commercial tools sew: the seams draw their pieces
   // across the body (over a shoulder, under an arm), where friction would
   // only slow them.
-  FabricProperties sewing_fabric = settings.fabric;
-  sewing_fabric.friction = 0.0;
+  const FabricsByPiece fabrics = piece_fabrics(garment, settings);
+  std::vector<FabricProperties> frictionless = fabrics.all();
+  for (FabricProperties& f : frictionless) f.friction = 0.0;
+  const FabricsByPiece sewing_fabrics(std::move(frictionless));
   SolverSettings stepping = settings.solver;
   if (stepping.integrator == Integrator::kExplicit) {
     // The paper's explicit integrator is stable only below its step limit
     // (ClothSolver::explicit_time_step_limit), seam springs included: take
     // the substeps that keep it at half of that.
     const double limit =
-        ClothSolver(with_seam_springs(model), settings.fabric, stepping).explicit_time_step_limit();
+        ClothSolver(with_seam_springs(model), fabrics, stepping).explicit_time_step_limit();
     stepping.substeps = std::max(stepping.substeps,
                                  static_cast<int>(std::ceil(stepping.time_step / (0.5 * limit))));
   }
   SolverSettings sewing_solver = stepping;
   sewing_solver.seam_capture = settings.seam_capture;
   const Collider* colliders[] = {&collider};
-  const SewingReport sewn = sew(model, sewing_fabric, sewing_solver, sewing, colliders);
+  const SewingReport sewn = sew(model, sewing_fabrics, sewing_solver, sewing, colliders);
   throw_if_unstable(sewn.stop, "sewing");
   report.sewn = sewn.sewn;
   report.cancelled = sewn.cancelled;
@@ -212,7 +233,7 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   SolverSettings settle_settings = stepping;
   settle_settings.drag = settings.settle_drag;
   settle_settings.substeps = std::max(stepping.substeps, settings.settle_substeps);
-  ClothSolver solver(merged.model, settings.fabric, settle_settings);
+  ClothSolver solver(merged.model, fabrics, settle_settings);
   solver.add_collider(collider);
   for (int step = 1; step <= settings.max_settle_steps; ++step) {
     throw_if_unstable(solver.step(kLoadPhase), "settling");

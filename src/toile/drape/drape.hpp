@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,6 +43,10 @@ enum class DrapeStage { kArranged, kSewn, kDraped };
 struct DrapeSettings {
   double grid_cm = 2.0;  ///< particle spacing; the draping default of commercial tools
   FabricProperties fabric = fabric_preset("cotton_shirting");
+  /// A piece's own fabric, by piece name (a denim front on a chiffon back);
+  /// the pieces not named wear `fabric`. drape() refuses a name that is no
+  /// piece of the garment.
+  std::map<std::string, FabricProperties> piece_fabrics;
   /// The solver for sewing, with one pass of Provot's length correction per
   /// substep: the substeps, not the passes, keep the cloth from stretching
   /// (see settle_substeps), and a pass costs as much as a substep's XPBD

@@ -72,20 +72,41 @@ double spring_stiffness(const Spring& spring, const FabricProperties& fabric,
   return 0.0;
 }
 
-ClothSolver::ClothSolver(const ClothModel& model, const FabricProperties& fabric,
+namespace {
+
+// The piece an element joining particles of two pieces belongs to: the
+// higher (a particle welded at a seam keeps the lower piece's index).
+int piece_of(const ClothModel& model, int a, int b) {
+  return std::max(model.piece[static_cast<std::size_t>(a)],
+                  model.piece[static_cast<std::size_t>(b)]);
+}
+
+// One contact for the whole cloth: the thickest piece's half thickness and
+// the mean friction over the particles' pieces.
+ContactParams cloth_contact(const ClothModel& model, const FabricsByPiece& fabrics) {
+  double friction = 0.0;
+  for (const int piece : model.piece) friction += fabrics.of_piece(piece).friction;
+  return {fabrics.thickest() / 2.0,
+          model.piece.empty() ? 0.0 : friction / static_cast<double>(model.piece.size())};
+}
+
+}  // namespace
+
+ClothSolver::ClothSolver(const ClothModel& model, const FabricsByPiece& fabrics,
                          const SolverSettings& settings)
-    : settings_(settings),
-      contact_{fabric.thickness / 2.0, fabric.friction},
-      damping_(fabric.damping),
-      constraints_(model.constraints) {
+    : settings_(settings), constraints_(model.constraints) {
   validate_cloth_model(model);
-  validate_fabric(fabric);
+  fabrics.validate(*std::max_element(model.piece.begin(), model.piece.end()) + 1);
   validate_settings(settings);
+  contact_ = cloth_contact(model, fabrics);
+  max_damping_ = 0.0;
+  for (const FabricProperties& f : fabrics.all()) max_damping_ = std::max(max_damping_, f.damping);
 
   // Springs without stiffness (a fabric without bending rigidity) are left out.
   std::vector<Spring> active;
   DisjointSets knots(model.particle_count());
   for (const Spring& s : model.springs) {
+    const FabricProperties& fabric = fabrics.of_piece(piece_of(model, s.a, s.b));
     if (spring_stiffness(s, fabric, settings.seam_stiffness) > 0.0) active.push_back(s);
     if (s.kind == SpringKind::kSeam) knots.join(s.a, s.b);
   }
@@ -113,16 +134,18 @@ ClothSolver::ClothSolver(const ClothModel& model, const FabricProperties& fabric
   const double h = settings.time_step / settings.substeps;
   for (std::size_t i = 0; i < active.size(); ++i) {
     const Spring& s = active[i];
+    const FabricProperties& fabric = fabrics.of_piece(piece_of(model, s.a, s.b));
     const double k = spring_stiffness(s, fabric, settings.seam_stiffness);
     // Provot limits the structural springs only. A woven fabric drapes over
     // a doubly curved body by shearing (its yarns scissor, to 30° and more,
     // at little force); a shear spring capped at τc would cap the shear
     // angle near 11° and leave the stretch to the structural springs.
     const bool limited = s.kind == SpringKind::kStructural;
-    springs_[next[colors[i]]++] = {s.a, s.b, s.rest_length, k, 1.0 / (k * h * h), limited};
+    springs_[next[colors[i]]++] = {s.a,    s.b, s.rest_length, k, 1.0 / (k * h * h), fabric.damping,
+                                   limited};
   }
 
-  state_ = make_cloth_state(model, fabric);
+  state_ = make_cloth_state(model, fabrics);
   last_good_ = state_;
   forces_.assign(state_.positions.size(), Eigen::Vector3d::Zero());
 }
@@ -186,7 +209,7 @@ void ClothSolver::accumulate_spring_forces() {
   const auto& v = state_.velocities;
   for_each_spring_by_color([&](const SolverSpring& s) {
     const Eigen::Vector3d f = spring_force(x[s.a], x[s.b], v[s.a], v[s.b], s.rest_length,
-                                           s.stiffness, damping_ * s.stiffness);
+                                           s.stiffness, s.damping * s.stiffness);
     forces_[s.a] += f;
     forces_[s.b] -= f;
   });
@@ -217,10 +240,9 @@ void ClothSolver::hold_constraint_points() {
 void ClothSolver::project_springs(double h) {
   auto& x = state_.positions;
   const auto& x_prev = state_.previous_positions;
-  const double gamma = damping_ / h;
   for_each_spring_by_color([&](const SolverSpring& s) {
     project_distance(x[s.a], x[s.b], x_prev[s.a], x_prev[s.b], weights_[s.a], weights_[s.b],
-                     s.rest_length, s.alpha_tilde, gamma);
+                     s.rest_length, s.alpha_tilde, s.damping / h);
   });
 }
 
@@ -330,7 +352,8 @@ double ClothSolver::explicit_time_step_limit() const {
   }
   if (omega2 == 0.0) return std::numeric_limits<double>::infinity();
   const double omega = std::sqrt(omega2);
-  const double zeta = damping_ * omega / 2.0;
+  // The most damped fabric's: more damping lowers the limit.
+  const double zeta = max_damping_ * omega / 2.0;
   return 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 

@@ -85,9 +85,13 @@ double spring_stiffness(const Spring& spring, const FabricProperties& fabric,
 
 class ClothSolver {
  public:
-  /// Checks model, fabric and settings (InputError naming the problem) and
-  /// starts from make_cloth_state(model, fabric).
-  ClothSolver(const ClothModel& model, const FabricProperties& fabric,
+  /// Checks model, fabrics and settings (InputError naming the problem) and
+  /// starts from make_cloth_state(model, fabrics). Each spring takes its
+  /// piece's stiffness and damping, each particle its pieces' mass; the
+  /// colliders see one contact for the cloth: the thickest piece's
+  /// thickness (no piece comes nearer the body than its own) and the mean
+  /// friction of the particles' pieces.
+  ClothSolver(const ClothModel& model, const FabricsByPiece& fabrics,
               const SolverSettings& settings);
 
   /// Adds an obstacle; it must outlive the solver.
@@ -129,6 +133,7 @@ class ClothSolver {
     double rest_length;  // m
     double stiffness;    // N/m
     double alpha_tilde;  // XPBD: compliance / h² = 1 / (stiffness · h²) (1/kg)
+    double damping;      // s (Rayleigh), its piece's fabric's
     bool limited;        // structural: subject to Provot's correction
   };
   // The particles of a chain of seam pairs, which all become one point: two
@@ -153,7 +158,7 @@ class ClothSolver {
 
   SolverSettings settings_;
   ContactParams contact_;
-  double damping_;                     // s (Rayleigh)
+  double max_damping_;                 // s: the most damped fabric's, for the explicit step limit
   std::vector<SolverSpring> springs_;  // sorted by colour
   std::vector<std::size_t>
       color_begin_;  // springs_ of colour c: [color_begin_[c], color_begin_[c + 1])

@@ -18,13 +18,14 @@ struct ClothState {
   std::vector<double> inverse_masses;               ///< 1/kg; 0 for fixed particles
 };
 
-/// Each particle's mass (kg): the areal density (g/m²) over its share of the
-/// rest area (particle_areas(): a third of each adjacent triangle's area).
-std::vector<double> particle_masses(const ClothModel& model, double areal_density);
+/// Each particle's mass (kg): a third of each adjacent triangle's rest area
+/// (as particle_areas()) times the areal density (g/m²) of the triangle's
+/// piece's fabric.
+std::vector<double> particle_masses(const ClothModel& model, const FabricsByPiece& fabrics);
 
 /// The state a simulation of `model` starts from: the model's positions, at
-/// rest, with the masses of `fabric`; fixed particles get inverse mass 0. The
-/// model must be valid (validate_cloth_model()).
-ClothState make_cloth_state(const ClothModel& model, const FabricProperties& fabric);
+/// rest, with the masses of its pieces' fabrics; fixed particles get inverse
+/// mass 0. The model must be valid (validate_cloth_model()).
+ClothState make_cloth_state(const ClothModel& model, const FabricsByPiece& fabrics);
 
 }  // namespace toile

@@ -1,7 +1,9 @@
 #include "toile/sim/fabric_properties.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "toile/error.hpp"
 
@@ -129,6 +131,36 @@ void validate_fabric(const FabricProperties& f) {
   require(non_negative(f.damping), "damping must be ≥ 0 (s)");
   require(non_negative(f.friction), "friction must be ≥ 0");
   require(positive(f.thickness), "thickness must be positive (m)");
+}
+
+FabricsByPiece::FabricsByPiece(const FabricProperties& fabric) : by_piece_{fabric} {}
+
+FabricsByPiece::FabricsByPiece(std::vector<FabricProperties> by_piece)
+    : by_piece_(std::move(by_piece)) {
+  if (by_piece_.empty()) throw InputError("a fabric per piece needs at least one fabric");
+}
+
+const FabricProperties& FabricsByPiece::of_piece(int piece) const {
+  if (by_piece_.size() == 1) return by_piece_.front();
+  if (piece < 0 || piece >= static_cast<int>(by_piece_.size())) {
+    throw InputError("no fabric for piece " + std::to_string(piece) + " (fabrics for " +
+                     std::to_string(by_piece_.size()) + " pieces)");
+  }
+  return by_piece_[static_cast<std::size_t>(piece)];
+}
+
+double FabricsByPiece::thickest() const {
+  double thickness = 0.0;
+  for (const FabricProperties& f : by_piece_) thickness = std::max(thickness, f.thickness);
+  return thickness;
+}
+
+void FabricsByPiece::validate(int piece_count) const {
+  for (const FabricProperties& f : by_piece_) validate_fabric(f);
+  if (by_piece_.size() > 1 && piece_count > static_cast<int>(by_piece_.size())) {
+    throw InputError("the cloth has " + std::to_string(piece_count) + " pieces but fabrics for " +
+                     std::to_string(by_piece_.size()));
+  }
 }
 
 }  // namespace toile

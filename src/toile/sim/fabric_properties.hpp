@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace toile {
 
@@ -37,5 +38,32 @@ const FabricProperties& fabric_preset(std::string_view name);
 /// Throws InputError unless density, stretch and shear stiffness and
 /// thickness are positive and finite, bending, damping and friction ≥ 0.
 void validate_fabric(const FabricProperties& fabric);
+
+/// The fabric of each piece of a cloth, by piece index (ClothModel::piece):
+/// one fabric for every piece, or one per piece (issue 7: a denim front on
+/// a chiffon back). An element joining two pieces (a spring or triangle at
+/// a seam, where a welded particle keeps the lower piece's index) takes the
+/// higher piece's fabric.
+class FabricsByPiece {
+ public:
+  /// Every piece in `fabric` (implicit: one fabric is every piece's).
+  FabricsByPiece(const FabricProperties& fabric);  // NOLINT(google-explicit-constructor)
+  /// Piece k in `by_piece[k]`; InputError for an empty list.
+  explicit FabricsByPiece(std::vector<FabricProperties> by_piece);
+
+  /// Piece `piece`'s fabric (the one fabric, when all pieces share it);
+  /// InputError for a piece beyond the list.
+  const FabricProperties& of_piece(int piece) const;
+  const std::vector<FabricProperties>& all() const { return by_piece_; }
+  /// The thickest fabric's thickness (m): no piece may come nearer a body
+  /// than half of its own.
+  double thickest() const;
+  /// InputError unless every fabric is valid (validate_fabric) and, for a
+  /// fabric per piece, there is one for every piece below `piece_count`.
+  void validate(int piece_count) const;
+
+ private:
+  std::vector<FabricProperties> by_piece_;
+};
 
 }  // namespace toile

@@ -23,7 +23,7 @@ double max_seam_gap(std::span<const Eigen::Vector3d> positions, std::span<const 
   return gap;
 }
 
-SewingReport sew(ClothModel& model, const FabricProperties& fabric, const SolverSettings& settings,
+SewingReport sew(ClothModel& model, const FabricsByPiece& fabrics, const SolverSettings& settings,
                  const SewingSettings& sewing, std::span<const Collider* const> colliders) {
   if (sewing.unload_steps < 1 || sewing.load_steps < 1 || sewing.max_phases < 1 ||
       sewing.max_steps < 1 || !(sewing.gap_tolerance > 0.0)) {
@@ -33,7 +33,7 @@ SewingReport sew(ClothModel& model, const FabricProperties& fabric, const Solver
   }
   SolverSettings sewing_settings = settings;
   sewing_settings.drag = sewing.drag;
-  ClothSolver solver(with_seam_springs(model), fabric, sewing_settings);
+  ClothSolver solver(with_seam_springs(model), fabrics, sewing_settings);
   for (const Collider* c : colliders) solver.add_collider(*c);
 
   SewingReport report;

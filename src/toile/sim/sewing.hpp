@@ -58,8 +58,8 @@ double max_seam_gap(std::span<const Eigen::Vector3d> positions, std::span<const 
 /// tolerance, at a cap, or when the stability guard stops the solver.
 /// `model.positions` become the sewn positions (the last good state); the
 /// seam pairs stay, for merge_sewn_pieces(). Colliders must outlive the call.
-/// Throws InputError for an invalid model, fabric or settings.
-SewingReport sew(ClothModel& model, const FabricProperties& fabric, const SolverSettings& settings,
+/// Throws InputError for an invalid model, fabrics or settings.
+SewingReport sew(ClothModel& model, const FabricsByPiece& fabrics, const SolverSettings& settings,
                  const SewingSettings& sewing, std::span<const Collider* const> colliders = {});
 
 struct MergedCloth {
