@@ -372,8 +372,8 @@ class StudioFittingTest : public QObject {
 
   void each_piece_wears_its_own_fabric() {
     // The dress's front in denim: indigo in the front view, the back still
-    // the garment's teal (seen from behind); the simulation uses the
-    // largest piece's fabric.
+    // the garment's teal (seen from behind). (The next simulation drapes the
+    // front in denim's physics: piece_physics, studio_logic_test.)
     QSignalSpy shown(fitting(), &FittingWorkspace::shown);
     const Garment dress = make_sample_garment("sleeveless_dress");
     fitting()->set_garment(dress, "dress");
