@@ -152,10 +152,10 @@ Piece bodice(const std::string& name, PieceSide side, const Measurements& m, con
 }
 
 // A bodice front held by the middle of each shoulder seam at the top of
-// the wearer's shoulder: the bodice hangs from there. (The shoulder seam's
-// outer end is no place for it: a cut-in armhole ends short of the
-// wearer's shoulder point.) Seen from outside, the front's +x end is the
-// wearer's left.
+// the wearer's shoulder: the bodice hangs from there. (Pins at the seams'
+// outer ends, held at the shoulder points, pulled the straps apart:
+// docs/benchmarks.md, "Draping".) Seen from outside, the front's +x end is
+// the wearer's left.
 std::vector<ConstraintPoint> shoulder_constraints(const Piece& front) {
   auto middle = [&](const std::string& edge_name) -> Vec2 {
     return 0.5 * (vertex(front, edge_name, false) + vertex(front, edge_name, true));
