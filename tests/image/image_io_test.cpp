@@ -9,6 +9,7 @@
 
 #include "test_util.hpp"
 #include "toile/error.hpp"
+#include "toile/file_io.hpp"
 
 namespace toile {
 namespace {
@@ -27,10 +28,22 @@ cv::Mat pattern(int w, int h) {
   return img;
 }
 
-TEST(ImageIo, SniffsPngAndJpegSizesFromTheHeader) {
+TEST(ImageIo, SniffsEveryFormatsSizeFromTheHeader) {
   const cv::Mat img = pattern(37, 21);
-  EXPECT_EQ(sniff_image_size(encode(img, ".png")), cv::Size(37, 21));
-  EXPECT_EQ(sniff_image_size(encode(img, ".jpg")), cv::Size(37, 21));
+  for (const char* ext : {".png", ".jpg", ".bmp", ".tiff", ".webp"}) {
+    EXPECT_EQ(sniff_image_size(encode(img, ext)), cv::Size(37, 21)) << ext;
+  }
+  std::vector<int> lossless{cv::IMWRITE_WEBP_QUALITY, 101};  // above 100: VP8L
+  std::vector<unsigned char> vp8l;
+  ASSERT_TRUE(cv::imencode(".webp", img, vp8l, lossless));
+  EXPECT_EQ(std::string(vp8l.begin() + 12, vp8l.begin() + 16), "VP8L");
+  EXPECT_EQ(sniff_image_size(vp8l), cv::Size(37, 21));
+  // A big-endian TIFF, by hand: one IFD with ImageWidth 300 (SHORT) and
+  // ImageLength 70000 (LONG).
+  const std::vector<unsigned char> tiff{'M', 'M', 0, 42, 0, 0, 0, 8, 0, 2,  //
+                                        1,   0,   0, 3,  0, 0, 0, 1, 1, 44, 0,  0,
+                                        1,   1,   0, 4,  0, 0, 0, 1, 0, 1,  17, 112};
+  EXPECT_EQ(sniff_image_size(tiff), cv::Size(300, 70000));
   const std::vector<unsigned char> junk{'h', 'e', 'l', 'l', 'o'};
   EXPECT_FALSE(sniff_image_size(junk).has_value());
 }
@@ -49,6 +62,18 @@ TEST(ImageIo, RejectsEmptyTruncatedTextAndHugeImagesWithTheirName) {
   EXPECT_THROW(
       decode_image({reinterpret_cast<const unsigned char*>(text.data()), text.size()}, "photo.jpg"),
       InputError);
+  // Fuzzing found it: a 52-byte BMP whose header claims 141312 × 6144
+  // pixels made OpenCV allocate 2.6 GB; it is refused from its header.
+  const std::string bmp = read_file(std::string(TOILE_SOURCE_DIR) +
+                                    "/tests/fuzz/regressions/image/huge-bmp-header.bmp");
+  try {
+    decode_image({reinterpret_cast<const unsigned char*>(bmp.data()), bmp.size()}, "huge.bmp");
+    FAIL() << "huge BMP header accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("huge.bmp: image header declares 141312 x 6144 pixels"),
+              std::string::npos)
+        << e.what();
+  }
   // A valid PNG header claiming 30000 × 30000 must be refused before decoding.
   std::vector<unsigned char> huge = encode(pattern(8, 8), ".png");
   const unsigned char dim[4] = {0x00, 0x00, 0x75, 0x30};  // 30000

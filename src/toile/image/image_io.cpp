@@ -62,6 +62,88 @@ std::optional<cv::Size> sniff_jpeg(std::span<const unsigned char> b) {
   return {};
 }
 
+std::uint32_t le32(const unsigned char* p) {
+  return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) |
+         (std::uint32_t{p[3]} << 24);
+}
+std::uint16_t le16(const unsigned char* p) {
+  return static_cast<std::uint16_t>(p[0] | (p[1] << 8));
+}
+
+// A size read from a header, each side clamped to 2³⁰ (past every limit)
+// so that it fits an int.
+cv::Size clamped_size(std::int64_t width, std::int64_t height) {
+  const auto side = [](std::int64_t v) {
+    return static_cast<int>(std::clamp<std::int64_t>(v, 0, std::int64_t{1} << 30));
+  };
+  return {side(width), side(height)};
+}
+
+// BMP as OpenCV reads it (grfmt_bmp.cpp): an info header of 36 bytes or
+// more holds 32-bit width and height (negative height: top-down), an OS/2
+// core header of 12 bytes 16-bit ones; OpenCV refuses any other.
+std::optional<cv::Size> sniff_bmp(std::span<const unsigned char> b) {
+  if (b.size() < 26 || b[0] != 'B' || b[1] != 'M') return {};
+  const std::uint32_t header = le32(&b[14]);
+  if (header == 12) return clamped_size(le16(&b[18]), le16(&b[20]));
+  if (header < 36) return {};
+  const auto height = static_cast<std::int32_t>(le32(&b[22]));
+  return clamped_size(static_cast<std::int32_t>(le32(&b[18])),
+                      std::abs(static_cast<std::int64_t>(height)));
+}
+
+// WebP: the first chunk's frame size: lossy VP8 (14-bit sides after the
+// start code), lossless VP8L (14-bit sides minus one after the 0x2f
+// signature) or the extended VP8X canvas (24-bit sides minus one).
+std::optional<cv::Size> sniff_webp(std::span<const unsigned char> b) {
+  if (b.size() < 30 || !std::equal(b.begin(), b.begin() + 4, "RIFF") ||
+      !std::equal(b.begin() + 8, b.begin() + 12, "WEBP")) {
+    return {};
+  }
+  const std::string_view chunk(reinterpret_cast<const char*>(&b[12]), 4);
+  if (chunk == "VP8 " && b[23] == 0x9d && b[24] == 0x01 && b[25] == 0x2a) {
+    return clamped_size(le16(&b[26]) & 0x3fff, le16(&b[28]) & 0x3fff);
+  }
+  if (chunk == "VP8L" && b[20] == 0x2f) {
+    const std::uint32_t bits = le32(&b[21]);
+    return clamped_size((bits & 0x3fff) + 1, ((bits >> 14) & 0x3fff) + 1);
+  }
+  if (chunk == "VP8X") {
+    const auto u24 = [&](std::size_t at) {
+      return std::int64_t{b[at]} | (std::int64_t{b[at + 1]} << 8) | (std::int64_t{b[at + 2]} << 16);
+    };
+    return clamped_size(u24(24) + 1, u24(27) + 1);
+  }
+  return {};
+}
+
+// TIFF: ImageWidth (256) and ImageLength (257) of the first IFD, SHORT or
+// LONG, in either byte order.
+std::optional<cv::Size> sniff_tiff(std::span<const unsigned char> b) {
+  if (b.size() < 8) return {};
+  const bool little = b[0] == 'I' && b[1] == 'I';
+  if (!little && !(b[0] == 'M' && b[1] == 'M')) return {};
+  const auto u16 = [&](std::size_t at) { return little ? le16(&b[at]) : be16(&b[at]); };
+  const auto u32 = [&](std::size_t at) { return little ? le32(&b[at]) : be32(&b[at]); };
+  if (u16(2) != 42) return {};
+  const std::uint64_t ifd = u32(4);
+  if (ifd + 2 > b.size()) return {};
+  const std::uint64_t entries = u16(ifd);
+  std::optional<std::int64_t> width, height;
+  for (std::uint64_t k = 0; k < entries; ++k) {
+    const std::uint64_t at = ifd + 2 + 12 * k;
+    if (at + 12 > b.size()) break;
+    const std::uint16_t tag = u16(at), type = u16(at + 2);
+    if (tag != 256 && tag != 257) continue;
+    std::optional<std::int64_t> value;
+    if (type == 3) value = u16(at + 8);  // SHORT
+    if (type == 4) value = u32(at + 8);  // LONG
+    (tag == 256 ? width : height) = value;
+  }
+  if (!width || !height) return {};
+  return clamped_size(*width, *height);
+}
+
 bool jpeg_like(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -72,18 +154,21 @@ bool jpeg_like(const std::filesystem::path& path) {
 }  // namespace
 
 std::optional<cv::Size> sniff_image_size(std::span<const unsigned char> bytes) {
-  if (auto s = sniff_png(bytes)) return s;
-  return sniff_jpeg(bytes);
+  for (const auto sniff : {sniff_png, sniff_jpeg, sniff_bmp, sniff_webp, sniff_tiff}) {
+    if (auto size = sniff(bytes)) return size;
+  }
+  return {};
 }
 
 namespace {
 
-// OpenCV's own checks for formats without a header sniffer here (BMP, TIFF,
-// WebP…): the same pixel limit, set before its first decode, and no log
-// lines of its own on stderr.
+// No log lines of OpenCV's own on stderr. (Its pixel limit cannot be set
+// from here: OpenCV reads OPENCV_IO_MAX_IMAGE_PIXELS when it is loaded, and
+// its default, 2³⁰ pixels, let a 52-byte BMP claiming 141312 × 6144 pixels
+// allocate 2.6 GB (found by fuzzing). Every format that reaches OpenCV has
+// its header read here first: sniff_image_size.)
 void configure_decoders() {
   static const bool configured = [] {
-    setenv("OPENCV_IO_MAX_IMAGE_PIXELS", std::to_string(kMaxImagePixels).c_str(), 0);
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
     return true;
   }();

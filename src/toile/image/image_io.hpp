@@ -19,8 +19,9 @@ inline constexpr std::int64_t kMaxImagePixels = 120'000'000;
 /// Largest side accepted, in pixels.
 inline constexpr int kMaxImageSide = 30'000;
 
-/// Width and height declared by a PNG or JPEG header, read without decoding.
-/// Returns nothing for other formats or unrecognised data.
+/// Width and height declared by a PNG, JPEG, BMP, WebP or TIFF header, read
+/// without decoding (each side clamped to 2³⁰). Returns nothing for other
+/// formats or unrecognised data.
 std::optional<cv::Size> sniff_image_size(std::span<const unsigned char> bytes);
 
 /// Decodes an encoded image (PNG, JPEG, BMP, TIFF, WebP… as OpenCV supports)
