@@ -356,6 +356,23 @@ TEST(ImportMesh, GlbLongerThanItsFileIsRefused) {
   expect_input_error(dir / "huge.glb", "header claims 2147483647 bytes");
 }
 
+// A glTF accessor must start at a multiple of its component size; Assimp
+// trusts it, and a misaligned index accessor of a LINE_LOOP primitive made
+// it read address 0 (found by fuzzing, kept as
+// tests/fuzz/regressions/mesh/misaligned-line-loop-indices.glb). Refused
+// first, as a binary and as a .gltf.
+TEST(ImportMesh, MisalignedGltfAccessorIsRefused) {
+  TempDir dir;
+  expect_input_error(std::filesystem::path(TOILE_SOURCE_DIR) /
+                         "tests/fuzz/regressions/mesh/misaligned-line-loop-indices.glb",
+                     "accessor 1 starts at byte 95 of its buffer, not a multiple of its 4-byte");
+  write_text(dir / "bad.gltf",
+             R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":8}],)"
+             R"("bufferViews":[{"buffer":0,"byteLength":6,"byteOffset":1}],)"
+             R"("accessors":[{"bufferView":0,"componentType":5123,"count":3,"type":"SCALAR"}]})");
+  expect_input_error(dir / "bad.gltf", "accessor 0 starts at byte 1 of its buffer");
+}
+
 // Assimp's PLY reader passes face indices through unchecked.
 TEST(ImportMesh, FaceIndexOutOfRangeIsRefused) {
   TempDir dir;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include <string_view>
 
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 
 #include "toile/error.hpp"
 #include "toile/mesh/mesh_io.hpp"
@@ -121,6 +123,68 @@ void check_glb_lengths(const std::filesystem::path& file) {
   }
 }
 
+// glTF 2.0 (§3.6.2.4) requires an accessor's start (its offset plus its
+// buffer view's) to be a multiple of its component size. Assimp 5.2
+// trusts it: a misaligned index accessor of a LINE_LOOP primitive made
+// its importer read address 0 (found by fuzzing). A JSON it cannot parse
+// is left to Assimp, which refuses it.
+void check_gltf_accessors(const std::string& json_text, const std::filesystem::path& file) {
+  const nlohmann::json gltf = nlohmann::json::parse(json_text, nullptr, false);
+  if (!gltf.is_object() || !gltf.contains("accessors") || !gltf["accessors"].is_array()) return;
+  const nlohmann::json& views =
+      gltf.contains("bufferViews") ? gltf["bufferViews"] : nlohmann::json();
+  const auto offset_of = [](const nlohmann::json& o) -> std::uint64_t {
+    const auto it = o.find("byteOffset");
+    return it != o.end() && it->is_number_unsigned() ? it->get<std::uint64_t>() : 0;
+  };
+  for (std::size_t k = 0; k < gltf["accessors"].size(); ++k) {
+    const nlohmann::json& a = gltf["accessors"][k];
+    if (!a.is_object() || !a.contains("bufferView") || !a["bufferView"].is_number_unsigned() ||
+        !a.contains("componentType") || !a["componentType"].is_number_unsigned()) {
+      continue;
+    }
+    const auto view = a["bufferView"].get<std::uint64_t>();
+    if (!views.is_array() || view >= views.size() || !views[view].is_object()) continue;
+    const auto type = a["componentType"].get<std::uint64_t>();
+    const std::uint64_t size = type == 5120 || type == 5121   ? 1
+                               : type == 5122 || type == 5123 ? 2
+                               : type == 5125 || type == 5126 ? 4
+                                                              : 0;
+    const std::uint64_t start = offset_of(a) + offset_of(views[view]);
+    if (size > 1 && start % size != 0) {
+      throw InputError(file.string() + ": a corrupt glTF: accessor " + std::to_string(k) +
+                       " starts at byte " + std::to_string(start) +
+                       " of its buffer, not a "
+                       "multiple of its " +
+                       std::to_string(size) + "-byte components");
+    }
+  }
+}
+
+// The JSON of a glTF file: all of a .gltf, the first chunk of a binary
+// (whose lengths check_glb_lengths has checked).
+void check_gltf(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::array<char, 20> head{};
+  if (in.read(head.data(), head.size()) && std::string_view(head.data(), 4) == "glTF") {
+    if (std::string_view(head.data() + 16, 4) != "JSON") return;
+    std::uint32_t length = 0;
+    for (int k = 3; k >= 0; --k) {
+      length = (length << 8) | static_cast<unsigned char>(head[12 + static_cast<std::size_t>(k)]);
+    }
+    std::string json(length, '\0');
+    if (in.read(json.data(), length)) check_gltf_accessors(json, file);
+    return;
+  }
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  if (ext != ".gltf") return;
+  std::ostringstream text;
+  text << std::ifstream(file, std::ios::binary).rdbuf();
+  check_gltf_accessors(text.str(), file);
+}
+
 Soup read_soup(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
@@ -128,6 +192,7 @@ Soup read_soup(const std::filesystem::path& file) {
                                                                         : ": no such file"));
   }
   check_glb_lengths(file);
+  check_gltf(file);
   Assimp::Importer importer;
   // Only triangulation: welding, normals and merging are Toile's, so that
   // every format gives the same topology.
