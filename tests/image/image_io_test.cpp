@@ -74,6 +74,17 @@ TEST(ImageIo, RejectsEmptyTruncatedTextAndHugeImagesWithTheirName) {
               std::string::npos)
         << e.what();
   }
+  // And a "WebP" whose first chunk is not VP8, VP8L or VP8X, which took
+  // OpenCV 10 s and gigabytes.
+  const std::string webp = read_file(std::string(TOILE_SOURCE_DIR) +
+                                     "/tests/fuzz/regressions/image/webp-unknown-first-chunk.webp");
+  try {
+    decode_image({reinterpret_cast<const unsigned char*>(webp.data()), webp.size()}, "odd.webp");
+    FAIL() << "WebP without a VP8 chunk accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("odd.webp: not a readable WebP"), std::string::npos)
+        << e.what();
+  }
   // A valid PNG header claiming 30000 × 30000 must be refused before decoding.
   std::vector<unsigned char> huge = encode(pattern(8, 8), ".png");
   const unsigned char dim[4] = {0x00, 0x00, 0x75, 0x30};  // 30000

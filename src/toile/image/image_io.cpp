@@ -198,7 +198,14 @@ cv::Mat decode_image(std::span<const unsigned char> bytes, const std::string& na
   if (!has_supported_signature(bytes)) {
     throw InputError(name + ": not a readable image (not PNG, JPEG, TIFF, BMP or WebP)");
   }
-  if (auto size = sniff_image_size(bytes)) {
+  const auto size = sniff_image_size(bytes);
+  // A WebP must start with a VP8, VP8L or VP8X chunk (sniff_webp reads
+  // them). OpenCV spent 10 s and gigabytes on a 432-byte "WebP" whose first
+  // chunk was none of them (found by fuzzing).
+  if (!size && bytes.size() >= 12 && std::equal(bytes.begin() + 8, bytes.begin() + 12, "WEBP")) {
+    throw InputError(name + ": not a readable WebP (its first chunk is not VP8, VP8L or VP8X)");
+  }
+  if (size) {
     if (size->width <= 0 || size->height <= 0) {
       throw InputError(name + ": image header declares an empty image (" +
                        std::to_string(size->width) + " x " + std::to_string(size->height) + ")");
