@@ -62,29 +62,22 @@ TEST(ImageIo, RejectsEmptyTruncatedTextAndHugeImagesWithTheirName) {
   EXPECT_THROW(
       decode_image({reinterpret_cast<const unsigned char*>(text.data()), text.size()}, "photo.jpg"),
       InputError);
-  // Fuzzing found it: a 52-byte BMP whose header claims 141312 × 6144
-  // pixels made OpenCV allocate 2.6 GB; it is refused from its header.
-  const std::string bmp = read_file(std::string(TOILE_SOURCE_DIR) +
-                                    "/tests/fuzz/regressions/image/huge-bmp-header.bmp");
-  try {
-    decode_image({reinterpret_cast<const unsigned char*>(bmp.data()), bmp.size()}, "huge.bmp");
-    FAIL() << "huge BMP header accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("huge.bmp: image header declares 141312 x 6144 pixels"),
-              std::string::npos)
-        << e.what();
-  }
-  // And a "WebP" whose first chunk is not VP8, VP8L or VP8X, which took
-  // OpenCV 10 s and gigabytes.
-  const std::string webp = read_file(std::string(TOILE_SOURCE_DIR) +
-                                     "/tests/fuzz/regressions/image/webp-unknown-first-chunk.webp");
-  try {
-    decode_image({reinterpret_cast<const unsigned char*>(webp.data()), webp.size()}, "odd.webp");
-    FAIL() << "WebP without a VP8 chunk accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("odd.webp: not a readable WebP"), std::string::npos)
-        << e.what();
-  }
+  // Found by fuzzing, each refused with a message naming it: a 52-byte BMP
+  // whose header claims 141312 × 6144 pixels (OpenCV allocated 2.6 GB), and
+  // a "WebP" whose first chunk is not VP8, VP8L or VP8X (10 s, gigabytes).
+  const auto expect_refused = [](const std::string& input, const std::string& name,
+                                 const std::string& message) {
+    const std::string bytes =
+        read_file(std::string(TOILE_SOURCE_DIR) + "/tests/fuzz/regressions/image/" + input);
+    try {
+      decode_image({reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()}, name);
+      ADD_FAILURE() << input << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(name + ": " + message), std::string::npos) << e.what();
+    }
+  };
+  expect_refused("huge-bmp-header.bmp", "huge.bmp", "image header declares 141312 x 6144 pixels");
+  expect_refused("webp-unknown-first-chunk.webp", "odd.webp", "not a readable WebP");
   // A valid PNG header claiming 30000 × 30000 must be refused before decoding.
   std::vector<unsigned char> huge = encode(pattern(8, 8), ".png");
   const unsigned char dim[4] = {0x00, 0x00, 0x75, 0x30};  // 30000
