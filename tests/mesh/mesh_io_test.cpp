@@ -371,6 +371,10 @@ TEST(ImportMesh, MisalignedGltfAccessorIsRefused) {
              R"("bufferViews":[{"buffer":0,"byteLength":6,"byteOffset":1}],)"
              R"("accessors":[{"bufferView":0,"componentType":5123,"count":3,"type":"SCALAR"}]})");
   expect_input_error(dir / "bad.gltf", "accessor 0 starts at byte 1 of its buffer");
+  // The same binary with a key of invalid UTF-8, which Assimp read and crashed on.
+  expect_input_error(
+      std::filesystem::path(TOILE_SOURCE_DIR) / "tests/fuzz/regressions/mesh/invalid-utf8-json.glb",
+      "its JSON does not parse");
 }
 
 // Assimp's PLY reader passes face indices through unchecked.

@@ -126,10 +126,14 @@ void check_glb_lengths(const std::filesystem::path& file) {
 // glTF 2.0 (§3.6.2.4) requires an accessor's start (its offset plus its
 // buffer view's) to be a multiple of its component size. Assimp 5.2
 // trusts it: a misaligned index accessor of a LINE_LOOP primitive made
-// its importer read address 0 (found by fuzzing). A JSON it cannot parse
-// is left to Assimp, which refuses it.
+// its importer read address 0 (found by fuzzing). JSON that does not parse
+// (invalid UTF-8 included) is refused here too: Assimp's lenient parser
+// read the same misaligned file with a corrupt key and crashed as well.
 void check_gltf_accessors(const std::string& json_text, const std::filesystem::path& file) {
   const nlohmann::json gltf = nlohmann::json::parse(json_text, nullptr, false);
+  if (gltf.is_discarded()) {
+    throw InputError(file.string() + ": a corrupt glTF: its JSON does not parse");
+  }
   if (!gltf.is_object() || !gltf.contains("accessors") || !gltf["accessors"].is_array()) return;
   const nlohmann::json& views =
       gltf.contains("bufferViews") ? gltf["bufferViews"] : nlohmann::json();
