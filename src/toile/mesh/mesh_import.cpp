@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "toile/error.hpp"
+#include "toile/file_io.hpp"
 #include "toile/mesh/mesh_io.hpp"
 #include "toile/mesh/weld.hpp"
 
@@ -100,29 +101,6 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& pa
   }
 }
 
-// A glTF binary's header and chunk lengths, checked against the file's
-// size before Assimp sees it: Assimp reserves what a header claims, so a
-// 40-byte file claiming a 2 GB chunk took seconds and gigabytes.
-void check_glb_lengths(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::array<char, 20> head{};
-  if (!in.read(head.data(), head.size()) || std::string_view(head.data(), 4) != "glTF") return;
-  const auto u32 = [&](std::size_t at) {
-    std::uint32_t v = 0;
-    for (int k = 3; k >= 0; --k) {
-      v = (v << 8) | static_cast<unsigned char>(head[at + static_cast<std::size_t>(k)]);
-    }
-    return v;
-  };
-  const std::uintmax_t size = std::filesystem::file_size(file);
-  const std::uint32_t total = u32(8), chunk = u32(12);
-  if (total > size || chunk > size - 20) {
-    throw InputError(file.string() + ": a truncated or corrupt glTF binary: its header claims " +
-                     std::to_string(total) + " bytes (first chunk " + std::to_string(chunk) +
-                     "), the file has " + std::to_string(size));
-  }
-}
-
 // glTF 2.0 (§3.6.2.4) requires an accessor's start (its offset plus its
 // buffer view's) to be a multiple of its component size. Assimp 5.2
 // trusts it: a misaligned index accessor of a LINE_LOOP primitive made
@@ -165,28 +143,37 @@ void check_gltf_accessors(const std::string& json_text, const std::filesystem::p
   }
 }
 
-// The JSON of a glTF file: all of a .gltf, the first chunk of a binary
-// (whose lengths check_glb_lengths has checked).
+// A glTF file checked before Assimp sees it. A binary's header and chunk
+// lengths against the file's size (Assimp reserves what a header claims: a
+// 40-byte file claiming a 2 GB chunk took seconds and gigabytes), then its
+// JSON chunk's accessors; a .gltf's accessors.
 void check_gltf(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::array<char, 20> head{};
   if (in.read(head.data(), head.size()) && std::string_view(head.data(), 4) == "glTF") {
-    if (std::string_view(head.data() + 16, 4) != "JSON") return;
-    std::uint32_t length = 0;
-    for (int k = 3; k >= 0; --k) {
-      length = (length << 8) | static_cast<unsigned char>(head[12 + static_cast<std::size_t>(k)]);
+    const auto u32 = [&](std::size_t at) {
+      std::uint32_t v = 0;
+      for (int k = 3; k >= 0; --k) {
+        v = (v << 8) | static_cast<unsigned char>(head[at + static_cast<std::size_t>(k)]);
+      }
+      return v;
+    };
+    const std::uintmax_t size = std::filesystem::file_size(file);
+    const std::uint32_t total = u32(8), chunk = u32(12);
+    if (total > size || chunk > size - 20) {
+      throw InputError(file.string() + ": a truncated or corrupt glTF binary: its header claims " +
+                       std::to_string(total) + " bytes (first chunk " + std::to_string(chunk) +
+                       "), the file has " + std::to_string(size));
     }
-    std::string json(length, '\0');
-    if (in.read(json.data(), length)) check_gltf_accessors(json, file);
+    if (std::string_view(head.data() + 16, 4) != "JSON") return;
+    std::string json(chunk, '\0');
+    if (in.read(json.data(), chunk)) check_gltf_accessors(json, file);
     return;
   }
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  if (ext != ".gltf") return;
-  std::ostringstream text;
-  text << std::ifstream(file, std::ios::binary).rdbuf();
-  check_gltf_accessors(text.str(), file);
+  if (ext == ".gltf") check_gltf_accessors(read_file(file.string()), file);
 }
 
 Soup read_soup(const std::filesystem::path& file) {
@@ -195,7 +182,6 @@ Soup read_soup(const std::filesystem::path& file) {
     throw InputError(file.string() + (std::filesystem::exists(file, ec) ? ": not a regular file"
                                                                         : ": no such file"));
   }
-  check_glb_lengths(file);
   check_gltf(file);
   Assimp::Importer importer;
   // Only triangulation: welding, normals and merging are Toile's, so that

@@ -99,8 +99,6 @@ ClothSolver::ClothSolver(const ClothModel& model, const FabricsByPiece& fabrics,
   fabrics.validate(*std::max_element(model.piece.begin(), model.piece.end()) + 1);
   validate_settings(settings);
   contact_ = cloth_contact(model, fabrics);
-  max_damping_ = 0.0;
-  for (const FabricProperties& f : fabrics.all()) max_damping_ = std::max(max_damping_, f.damping);
 
   // Springs without stiffness (a fabric without bending rigidity) are left out.
   std::vector<Spring> active;
@@ -342,9 +340,11 @@ double ClothSolver::spring_energy() const {
 
 double ClothSolver::explicit_time_step_limit() const {
   std::vector<double> stiffness_sum(state_.positions.size(), 0.0);
+  double damping = 0.0;  // the most damped spring's: more damping lowers the limit
   for (const SolverSpring& s : springs_) {
     stiffness_sum[s.a] += s.stiffness;
     stiffness_sum[s.b] += s.stiffness;
+    damping = std::max(damping, s.damping);
   }
   double omega2 = 0.0;
   for (std::size_t i = 0; i < stiffness_sum.size(); ++i) {
@@ -352,8 +352,7 @@ double ClothSolver::explicit_time_step_limit() const {
   }
   if (omega2 == 0.0) return std::numeric_limits<double>::infinity();
   const double omega = std::sqrt(omega2);
-  // The most damped fabric's: more damping lowers the limit.
-  const double zeta = max_damping_ * omega / 2.0;
+  const double zeta = damping * omega / 2.0;
   return 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 

@@ -158,7 +158,6 @@ class ClothSolver {
 
   SolverSettings settings_;
   ContactParams contact_;
-  double max_damping_;                 // s: the most damped fabric's, for the explicit step limit
   std::vector<SolverSpring> springs_;  // sorted by colour
   std::vector<std::size_t>
       color_begin_;  // springs_ of colour c: [color_begin_[c], color_begin_[c + 1])
