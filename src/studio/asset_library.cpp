@@ -5,6 +5,7 @@
 
 #include "studio/image_convert.hpp"
 #include "toile/catalog/catalog.hpp"
+#include "toile/catalog/references.hpp"
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
 #include "toile/image/image_io.hpp"
@@ -71,49 +72,15 @@ class CatalogLibrary : public AssetLibrary {
   }
 
   std::optional<fs::path> resolve_photo(const std::string& href) override {
-    const std::optional<catalog::ItemRef> ref = catalog::parse_item_ref(href);
-    if (!ref) return std::nullopt;
-    return catalog_->file_path(*find_item(*ref, catalog::Kind::kPhoto, href).file);
+    if (!catalog::parse_item_ref(href)) return std::nullopt;
+    return catalog::referenced_file(*catalog_, href, catalog::Kind::kPhoto);
   }
 
   FabricRef resolve_fabric(const FabricRef& ref) override {
-    const std::optional<catalog::ItemRef> r = catalog::parse_item_ref(ref.href);
-    if (!r) return ref;
-    const catalog::Item it = find_item(*r, catalog::Kind::kFabric, ref.href);
-    FabricRef out = ref;
-    out.href = it.file ? fs::absolute(catalog_->file_path(*it.file)).generic_string() : "";
-    out.procedural = it.fabric ? it.fabric->procedural : "";
-    if (!out.procedural.empty()) {
-      out.ppcm.reset();  // a procedural fabric's scale is in its spec
-      out.repeat_cm.reset();
-    } else if (!ref.ppcm && !ref.repeat_cm && it.fabric) {
-      out.ppcm = it.fabric->ppcm;
-      if (it.fabric->repeat) {
-        out.repeat_cm = cv::Point2d(it.fabric->repeat->width_cm, it.fabric->repeat->height_cm);
-      }
-    }
-    return out;
+    return catalog::resolve_fabric_ref(*catalog_, ref);
   }
 
  private:
-  // The item a reference names, which must be of `kind` and have a file or
-  // a procedural spec.
-  catalog::Item find_item(const catalog::ItemRef& ref, catalog::Kind kind,
-                          const std::string& href) {
-    const std::string where = catalog_->dir().string();
-    if (ref.kind != kind) {
-      throw InputError(href + ": expected a " + std::string(catalog::to_string(kind)) +
-                       " of the catalog");
-    }
-    std::optional<catalog::Item> found = catalog_->find(kind, ref.name);
-    if (!found) throw InputError(href + ": no such item in the catalog " + where);
-    const bool procedural = found->fabric && !found->fabric->procedural.empty();
-    if (!found->file && !procedural) {
-      throw InputError(href + ": the catalog item has no image (" + where + ")");
-    }
-    return *found;
-  }
-
   void add_samples() {
     const SampleScene scene = make_sample_scene("plaid");
     const fs::path photo = documents_ / "sample-photo.png";

@@ -49,7 +49,7 @@ class AssetLibrary {
   /// A fabric as load_fabrics() reads it: a `fabric:NAME` href replaced by
   /// the stored file (absolute) or the procedural spec, with the catalog's
   /// scale where `ref` gives none; any other fabric as it is. Throws
-  /// InputError for a reference to a missing item.
+  /// InputError as catalog::resolve_fabric_ref(), which the catalog uses.
   virtual FabricRef resolve_fabric(const FabricRef& ref) = 0;
 };
 

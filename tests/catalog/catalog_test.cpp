@@ -21,24 +21,11 @@ namespace fs = std::filesystem;
 namespace toile::catalog {
 namespace {
 
+using test::contains;
 using test::count_files;
+using test::input_error;
 using test::opts;
 using test::write_image;
-
-// The message of the InputError that `f` throws, or "" when it throws none.
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 std::vector<std::string> names(const std::vector<Item>& items) {
   std::vector<std::string> out;

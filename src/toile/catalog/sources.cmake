@@ -5,6 +5,7 @@ add_library(toile_catalog
   catalog/catalog_json.cpp
   catalog/file_store.cpp
   catalog/ingest.cpp
+  catalog/references.cpp
   catalog/sha256.cpp
   catalog/sqlite_catalog.cpp
   catalog/sqlite_schema.cpp
