@@ -41,6 +41,19 @@ std::vector<std::string> read_lines(int fd) {
   return lines;
 }
 
+// The `k`th add of a trial: an image of noise, so that no two images are the
+// same bytes (an add of bytes already stored returns the item that has
+// them), added as a photo (even `k`) or a fabric.
+AddResult add_one(Catalog& catalog, const fs::path& images, int trial, int k) {
+  const std::string name = "t" + std::to_string(trial) + "-" + std::to_string(k);
+  cv::Mat noise(64, 96, CV_8UC3);
+  cv::RNG(static_cast<std::uint64_t>(trial * 1000 + k + 1)).fill(noise, cv::RNG::UNIFORM, 0, 256);
+  const fs::path file = images / (name + ".png");
+  save_image(file, noise);
+  return k % 2 == 0 ? catalog.add_photo(file, opts(name))
+                    : catalog.add_fabric(file, opts(name), {});
+}
+
 // Adds photos and fabrics until killed, writing each name to `fd` once its
 // add has returned. Never returns.
 [[noreturn]] void add_until_killed(const fs::path& catalog_dir, const fs::path& images, int trial,
@@ -48,15 +61,7 @@ std::vector<std::string> read_lines(int fd) {
   const auto catalog = open_catalog(catalog_dir);
   if (write(fd, "open\n", 5) != 5) _exit(2);
   for (int k = 0;; ++k) {
-    const std::string name = "t" + std::to_string(trial) + "-" + std::to_string(k);
-    // Noise, so that no two images are the same bytes (an add of bytes
-    // already stored returns the item that has them).
-    cv::Mat noise(64, 96, CV_8UC3);
-    cv::RNG(static_cast<std::uint64_t>(trial * 1000 + k + 1)).fill(noise, cv::RNG::UNIFORM, 0, 256);
-    const fs::path file = images / (name + ".png");
-    save_image(file, noise);
-    const AddResult result = k % 2 == 0 ? catalog->add_photo(file, opts(name))
-                                        : catalog->add_fabric(file, opts(name), {});
+    const AddResult result = add_one(*catalog, images, trial, k);
     const std::string line = (k % 2 == 0 ? "p " : "f ") + result.item.name + "\n";
     if (write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) _exit(2);
   }
@@ -70,7 +75,17 @@ TEST(CatalogFaults, KilledAtRandomDuringAddsLosesNothingCommitted) {
   const fs::path catalog_dir = dir / "catalog";
   const fs::path images = dir / "images";
   fs::create_directories(images);
-  open_catalog(catalog_dir);  // created once, so each child goes straight to adding
+  // The catalog is created once, so each child goes straight to adding. The
+  // kills land within the time of a few adds, timed here on this machine
+  // (a fixed window is all before the first commit under ASan on a loaded
+  // machine, and all after many on a fast one).
+  const auto start = std::chrono::steady_clock::now();
+  {
+    const auto catalog = open_catalog(catalog_dir);
+    for (int k = 0; k < 4; ++k) add_one(*catalog, images, kTrials, k);
+  }
+  const auto kill_window = std::chrono::duration_cast<std::chrono::microseconds>(
+      std::chrono::steady_clock::now() - start);
   std::mt19937 random(8);
   int committed = 0, repaired = 0;
   for (int trial = 0; trial < kTrials; ++trial) {
@@ -87,7 +102,7 @@ TEST(CatalogFaults, KilledAtRandomDuringAddsLosesNothingCommitted) {
     // Wait until the child has the catalog open, then kill it mid-adds.
     char ready[5];
     ASSERT_EQ(read(pipe_fds[0], ready, sizeof ready), 5);
-    std::this_thread::sleep_for(std::chrono::microseconds(random() % 120000));
+    std::this_thread::sleep_for(std::chrono::microseconds(random() % kill_window.count()));
     kill(child, SIGKILL);
     int status = 0;
     waitpid(child, &status, 0);
@@ -118,8 +133,9 @@ TEST(CatalogFaults, KilledAtRandomDuringAddsLosesNothingCommitted) {
   // a temporary file).
   EXPECT_GT(committed, 0);
   EXPECT_GT(repaired, 0);
-  std::printf("%d kills, %d adds committed before them, %d catalogs needed --repair\n", kTrials,
-              committed, repaired);
+  std::printf(
+      "%d kills within %lld ms, %d adds committed before them, %d catalogs needed --repair\n",
+      kTrials, static_cast<long long>(kill_window.count() / 1000), committed, repaired);
 }
 
 }  // namespace
