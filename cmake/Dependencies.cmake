@@ -22,6 +22,11 @@ foreach(module core imgproc imgcodecs)
 endforeach()
 add_library(toile::opencv ALIAS toile_opencv)
 
+# libwebp, behind OpenCV's WebP decoder: image_io asks it, as that decoder
+# does, whether a WebP's header is readable before OpenCV sees the data.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(WebP REQUIRED IMPORTED_TARGET libwebp)
+
 # Assimp reads the mesh formats of 3D tools (mesh/mesh_import.cpp).
 find_package(assimp CONFIG REQUIRED)
 

@@ -37,7 +37,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sources.cmake)
 target_include_directories(toile_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(toile_core
   PUBLIC toile_base toile_collide toile::opencv TBB::tbb
-  PRIVATE toile_warnings pugixml::pugixml nlohmann_json::nlohmann_json)
+  PRIVATE toile_warnings pugixml::pugixml nlohmann_json::nlohmann_json PkgConfig::WebP)
 target_link_libraries(toile_core PUBLIC Eigen3::Eigen)
 
 # drape/ sits on everything above.

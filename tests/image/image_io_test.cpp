@@ -63,8 +63,10 @@ TEST(ImageIo, RejectsEmptyTruncatedTextAndHugeImagesWithTheirName) {
       decode_image({reinterpret_cast<const unsigned char*>(text.data()), text.size()}, "photo.jpg"),
       InputError);
   // Found by fuzzing, each refused with a message naming it: a 52-byte BMP
-  // whose header claims 141312 × 6144 pixels (OpenCV allocated 2.6 GB), and
-  // a "WebP" whose first chunk is not VP8, VP8L or VP8X (10 s, gigabytes).
+  // whose header claims 141312 × 6144 pixels (OpenCV allocated 2.6 GB), a
+  // "WebP" whose first chunk is not VP8, VP8L or VP8X (10 s, gigabytes), and
+  // one whose VP8L header libwebp cannot read, with "DICM" at byte 128
+  // (OpenCV handed it to GDCM, which took over 2 GB).
   const auto expect_refused = [](const std::string& input, const std::string& name,
                                  const std::string& message) {
     const std::string bytes =
@@ -78,6 +80,8 @@ TEST(ImageIo, RejectsEmptyTruncatedTextAndHugeImagesWithTheirName) {
   };
   expect_refused("huge-bmp-header.bmp", "huge.bmp", "image header declares 141312 x 6144 pixels");
   expect_refused("webp-unknown-first-chunk.webp", "odd.webp", "not a readable WebP");
+  expect_refused("webp-unreadable-header-dicom-at-128.webp", "dicom.webp",
+                 "not a readable WebP (libwebp cannot read its header)");
   // A valid PNG header claiming 30000 × 30000 must be refused before decoding.
   std::vector<unsigned char> huge = encode(pattern(8, 8), ".png");
   const unsigned char dim[4] = {0x00, 0x00, 0x75, 0x30};  // 30000

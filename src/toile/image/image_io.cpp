@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include <webp/decode.h>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -92,29 +93,20 @@ std::optional<cv::Size> sniff_bmp(std::span<const unsigned char> b) {
                       std::abs(static_cast<std::int64_t>(height)));
 }
 
-// WebP: the first chunk's frame size: lossy VP8 (14-bit sides after the
-// start code), lossless VP8L (14-bit sides minus one after the 0x2f
-// signature) or the extended VP8X canvas (24-bit sides minus one).
+// WebP: the size libwebp reads from the first 32 bytes, as OpenCV's WebP
+// decoder does both to claim the data and to size the image. A "WebP" that
+// libwebp cannot read there must not reach cv::imdecode: OpenCV would try
+// its later decoders, and GDCM reads any data with "DICM" at byte 128 (a
+// 261-byte "WebP" took it over 2 GB; found by fuzzing).
 std::optional<cv::Size> sniff_webp(std::span<const unsigned char> b) {
-  if (b.size() < 30 || !std::equal(b.begin(), b.begin() + 4, "RIFF") ||
+  constexpr std::size_t kHeaderSize = 32;  // OpenCV's WEBP_HEADER_SIZE
+  if (b.size() < kHeaderSize || !std::equal(b.begin(), b.begin() + 4, "RIFF") ||
       !std::equal(b.begin() + 8, b.begin() + 12, "WEBP")) {
     return {};
   }
-  const std::string_view chunk(reinterpret_cast<const char*>(&b[12]), 4);
-  if (chunk == "VP8 " && b[23] == 0x9d && b[24] == 0x01 && b[25] == 0x2a) {
-    return clamped_size(le16(&b[26]) & 0x3fff, le16(&b[28]) & 0x3fff);
-  }
-  if (chunk == "VP8L" && b[20] == 0x2f) {
-    const std::uint32_t bits = le32(&b[21]);
-    return clamped_size((bits & 0x3fff) + 1, ((bits >> 14) & 0x3fff) + 1);
-  }
-  if (chunk == "VP8X") {
-    const auto u24 = [&](std::size_t at) {
-      return std::int64_t{b[at]} | (std::int64_t{b[at + 1]} << 8) | (std::int64_t{b[at + 2]} << 16);
-    };
-    return clamped_size(u24(24) + 1, u24(27) + 1);
-  }
-  return {};
+  WebPBitstreamFeatures features;
+  if (WebPGetFeatures(b.data(), kHeaderSize, &features) != VP8_STATUS_OK) return {};
+  return clamped_size(features.width, features.height);
 }
 
 // TIFF: ImageWidth (256) and ImageLength (257) of the first IFD, SHORT or
@@ -199,11 +191,11 @@ cv::Mat decode_image(std::span<const unsigned char> bytes, const std::string& na
     throw InputError(name + ": not a readable image (not PNG, JPEG, TIFF, BMP or WebP)");
   }
   const auto size = sniff_image_size(bytes);
-  // A WebP must start with a VP8, VP8L or VP8X chunk (sniff_webp reads
-  // them). OpenCV spent 10 s and gigabytes on a 432-byte "WebP" whose first
-  // chunk was none of them (found by fuzzing).
+  // A WebP whose header libwebp cannot read (see sniff_webp; a 432-byte one
+  // whose first chunk was not VP8, VP8L or VP8X took OpenCV 10 s and
+  // gigabytes, found by fuzzing).
   if (!size && bytes.size() >= 12 && std::equal(bytes.begin() + 8, bytes.begin() + 12, "WEBP")) {
-    throw InputError(name + ": not a readable WebP (its first chunk is not VP8, VP8L or VP8X)");
+    throw InputError(name + ": not a readable WebP (libwebp cannot read its header)");
   }
   if (size) {
     if (size->width <= 0 || size->height <= 0) {
