@@ -100,7 +100,9 @@ void DrapeRunner::on_progress(const DrapeProgress& p) {
   delete frame_.exchange(new DrapeFrame(std::move(f)));
   if (!paused_) return;
   std::unique_lock lock(mutex_);
+  holding_ = true;
   resume_.wait(lock, [this] { return !paused_ || cancelled_; });
+  holding_ = false;
 }
 
 }  // namespace toile::studio

@@ -70,8 +70,10 @@ class DrapeRunner : public QObject {
   /// Ignored while a run is going.
   void start(Garment garment, DrapeBody body, DrapeSettings settings);
   bool running() const { return watcher_.isRunning(); }
-  bool paused() const { return paused_; }
   void set_paused(bool paused);
+  /// Whether a paused run holds: the step that was in flight has ended and
+  /// handed over its frame, and no step runs until it resumes.
+  bool holding() const { return holding_; }
   /// Asks the run to stop after its current step (a paused run too).
   void stop();
   /// Waits until the run has ended (its `finished` is still delivered).
@@ -92,6 +94,7 @@ class DrapeRunner : public QObject {
   std::mutex mutex_;  // guards the waits of a pause
   std::condition_variable resume_;
   std::atomic<bool> paused_{false};
+  std::atomic<bool> holding_{false};
   // The newest frame not taken yet (owned; null: none). The worker swaps
   // a new one in and frees the one it replaces; the GUI swaps in null.
   std::atomic<DrapeFrame*> frame_{nullptr};

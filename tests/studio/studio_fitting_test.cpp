@@ -453,12 +453,15 @@ class StudioFittingTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(fitting()->runner()->running(), 5000);
     QTest::qWait(300);
     fitting()->set_paused(true);
-    QTest::qWait(200);  // the step in flight ends and hands over its frame
+    // The step in flight ends and hands over its frame; on a loaded machine
+    // a step can take far longer than a fixed wait.
+    QTRY_VERIFY_WITH_TIMEOUT(fitting()->runner()->holding(), 30000);
     fitting()->runner()->take_frame();
     QTest::qWait(400);
     // Paused: no new step comes, and the run is still there to resume.
     QVERIFY(!fitting()->runner()->take_frame().has_value());
     QVERIFY(fitting()->runner()->running());
+    QVERIFY(fitting()->runner()->holding());
     const int painted = view()->frames_painted();
     fitting()->set_paused(false);
     QTRY_VERIFY_WITH_TIMEOUT(view()->frames_painted() > painted + 2, 30000);
