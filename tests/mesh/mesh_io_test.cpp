@@ -377,6 +377,15 @@ TEST(ImportMesh, MisalignedGltfAccessorIsRefused) {
       "its JSON does not parse");
 }
 
+// Assimp 5.2 closed a LINE_LOOP whose first index pair was out of range
+// through a face it never filled (found by fuzzing: a box whose primitive
+// lost its POSITION attribute and became a line loop).
+TEST(ImportMesh, LineLoopPrimitiveIsRefused) {
+  expect_input_error(std::filesystem::path(TOILE_SOURCE_DIR) /
+                         "tests/fuzz/regressions/mesh/line-loop-without-positions.glb",
+                     "mesh 0 primitive 0 is a LINE_LOOP (mode 2)");
+}
+
 // Assimp's PLY reader passes face indices through unchecked.
 TEST(ImportMesh, FaceIndexOutOfRangeIsRefused) {
   TempDir dir;

@@ -101,18 +101,9 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& pa
   }
 }
 
-// glTF 2.0 (§3.6.2.4) requires an accessor's start (its offset plus its
-// buffer view's) to be a multiple of its component size. Assimp 5.2
-// trusts it: a misaligned index accessor of a LINE_LOOP primitive made
-// its importer read address 0 (found by fuzzing). JSON that does not parse
-// (invalid UTF-8 included) is refused here too: Assimp's lenient parser
-// read the same misaligned file with a corrupt key and crashed as well.
-void check_gltf_accessors(const std::string& json_text, const std::filesystem::path& file) {
-  const nlohmann::json gltf = nlohmann::json::parse(json_text, nullptr, false);
-  if (gltf.is_discarded()) {
-    throw InputError(file.string() + ": a corrupt glTF: its JSON does not parse");
-  }
-  if (!gltf.is_object() || !gltf.contains("accessors") || !gltf["accessors"].is_array()) return;
+// The alignment of each accessor (see check_gltf_json).
+void check_gltf_accessors(const nlohmann::json& gltf, const std::filesystem::path& file) {
+  if (!gltf.contains("accessors") || !gltf["accessors"].is_array()) return;
   const nlohmann::json& views =
       gltf.contains("bufferViews") ? gltf["bufferViews"] : nlohmann::json();
   const auto offset_of = [](const nlohmann::json& o) -> std::uint64_t {
@@ -143,10 +134,46 @@ void check_gltf_accessors(const std::string& json_text, const std::filesystem::p
   }
 }
 
+// A glTF's JSON, checked where Assimp 5.2's glTF 2 importer trusts it
+// (each found by fuzzing: it read address 0).
+// - glTF 2.0 (§3.6.2.4) requires an accessor's start (its offset plus its
+//   buffer view's) to be a multiple of its component size.
+// - A LINE_LOOP primitive whose first index pair is out of range (its
+//   indices misaligned, or no POSITION to index) makes the importer close
+//   the loop through a face it never filled. Toile reads triangles; line
+//   loops are refused whole.
+// - JSON that does not parse (invalid UTF-8 included): Assimp's lenient
+//   parser read a misaligned file with a corrupt key and crashed as well.
+void check_gltf_json(const std::string& json_text, const std::filesystem::path& file) {
+  const nlohmann::json gltf = nlohmann::json::parse(json_text, nullptr, false);
+  if (gltf.is_discarded()) {
+    throw InputError(file.string() + ": a corrupt glTF: its JSON does not parse");
+  }
+  if (!gltf.is_object()) return;
+  check_gltf_accessors(gltf, file);
+  const auto meshes = gltf.find("meshes");
+  if (meshes == gltf.end() || !meshes->is_array()) return;
+  for (std::size_t m = 0; m < meshes->size(); ++m) {
+    const nlohmann::json& mesh = (*meshes)[m];
+    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) {
+      continue;
+    }
+    for (std::size_t p = 0; p < mesh["primitives"].size(); ++p) {
+      const nlohmann::json& primitive = mesh["primitives"][p];
+      if (primitive.is_object() && primitive.contains("mode") && primitive["mode"] == 2) {
+        throw InputError(file.string() + ": mesh " + std::to_string(m) + " primitive " +
+                         std::to_string(p) +
+                         " is a LINE_LOOP (mode 2), which the glTF reader cannot read safely; "
+                         "a body needs triangles: export it without line loops");
+      }
+    }
+  }
+}
+
 // A glTF file checked before Assimp sees it. A binary's header and chunk
 // lengths against the file's size (Assimp reserves what a header claims: a
 // 40-byte file claiming a 2 GB chunk took seconds and gigabytes), then its
-// JSON chunk's accessors; a .gltf's accessors.
+// JSON chunk (check_gltf_json); a .gltf's JSON.
 void check_gltf(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::array<char, 20> head{};
@@ -167,13 +194,13 @@ void check_gltf(const std::filesystem::path& file) {
     }
     if (std::string_view(head.data() + 16, 4) != "JSON") return;
     std::string json(chunk, '\0');
-    if (in.read(json.data(), chunk)) check_gltf_accessors(json, file);
+    if (in.read(json.data(), chunk)) check_gltf_json(json, file);
     return;
   }
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  if (ext == ".gltf") check_gltf_accessors(read_file(file.string()), file);
+  if (ext == ".gltf") check_gltf_json(read_file(file.string()), file);
 }
 
 Soup read_soup(const std::filesystem::path& file) {
