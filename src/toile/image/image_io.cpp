@@ -93,6 +93,12 @@ std::optional<cv::Size> sniff_bmp(std::span<const unsigned char> b) {
                       std::abs(static_cast<std::int64_t>(height)));
 }
 
+// Whether the bytes start as a WebP does: a RIFF container of form "WEBP".
+bool riff_webp(std::span<const unsigned char> b) {
+  return b.size() >= 12 && std::equal(b.begin(), b.begin() + 4, "RIFF") &&
+         std::equal(b.begin() + 8, b.begin() + 12, "WEBP");
+}
+
 // WebP: the size libwebp reads from the first 32 bytes, as OpenCV's WebP
 // decoder does both to claim the data and to size the image. A "WebP" that
 // libwebp cannot read there must not reach cv::imdecode: OpenCV would try
@@ -100,10 +106,7 @@ std::optional<cv::Size> sniff_bmp(std::span<const unsigned char> b) {
 // 261-byte "WebP" took it over 2 GB; found by fuzzing).
 std::optional<cv::Size> sniff_webp(std::span<const unsigned char> b) {
   constexpr std::size_t kHeaderSize = 32;  // OpenCV's WEBP_HEADER_SIZE
-  if (b.size() < kHeaderSize || !std::equal(b.begin(), b.begin() + 4, "RIFF") ||
-      !std::equal(b.begin() + 8, b.begin() + 12, "WEBP")) {
-    return {};
-  }
+  if (b.size() < kHeaderSize || !riff_webp(b)) return {};
   WebPBitstreamFeatures features;
   if (WebPGetFeatures(b.data(), kHeaderSize, &features) != VP8_STATUS_OK) return {};
   return clamped_size(features.width, features.height);
@@ -179,7 +182,7 @@ bool has_supported_signature(std::span<const unsigned char> b) {
   };
   return starts("\x89PNG\r\n\x1a\n") || starts("\xff\xd8\xff") || starts("BM") ||
          starts(std::string_view("II*\0", 4)) || starts(std::string_view("MM\0*", 4)) ||
-         (starts("RIFF") && starts("WEBP", 8));
+         riff_webp(b);
 }
 
 }  // namespace
@@ -194,7 +197,7 @@ cv::Mat decode_image(std::span<const unsigned char> bytes, const std::string& na
   // A WebP whose header libwebp cannot read (see sniff_webp; a 432-byte one
   // whose first chunk was not VP8, VP8L or VP8X took OpenCV 10 s and
   // gigabytes, found by fuzzing).
-  if (!size && bytes.size() >= 12 && std::equal(bytes.begin() + 8, bytes.begin() + 12, "WEBP")) {
+  if (!size && riff_webp(bytes)) {
     throw InputError(name + ": not a readable WebP (libwebp cannot read its header)");
   }
   if (size) {

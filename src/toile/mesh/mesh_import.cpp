@@ -134,6 +134,26 @@ void check_gltf_accessors(const nlohmann::json& gltf, const std::filesystem::pat
   }
 }
 
+// No LINE_LOOP primitive (see check_gltf_json).
+void check_gltf_primitives(const nlohmann::json& gltf, const std::filesystem::path& file) {
+  if (!gltf.contains("meshes") || !gltf["meshes"].is_array()) return;
+  for (std::size_t m = 0; m < gltf["meshes"].size(); ++m) {
+    const nlohmann::json& mesh = gltf["meshes"][m];
+    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) {
+      continue;
+    }
+    for (std::size_t p = 0; p < mesh["primitives"].size(); ++p) {
+      const nlohmann::json& primitive = mesh["primitives"][p];
+      if (primitive.is_object() && primitive.contains("mode") && primitive["mode"] == 2) {
+        throw InputError(file.string() + ": mesh " + std::to_string(m) + " primitive " +
+                         std::to_string(p) +
+                         " is a LINE_LOOP (mode 2), which the glTF reader cannot read safely; "
+                         "a body needs triangles: export it without line loops");
+      }
+    }
+  }
+}
+
 // A glTF's JSON, checked where Assimp 5.2's glTF 2 importer trusts it
 // (each found by fuzzing: it read address 0).
 // - glTF 2.0 (§3.6.2.4) requires an accessor's start (its offset plus its
@@ -151,23 +171,7 @@ void check_gltf_json(const std::string& json_text, const std::filesystem::path& 
   }
   if (!gltf.is_object()) return;
   check_gltf_accessors(gltf, file);
-  const auto meshes = gltf.find("meshes");
-  if (meshes == gltf.end() || !meshes->is_array()) return;
-  for (std::size_t m = 0; m < meshes->size(); ++m) {
-    const nlohmann::json& mesh = (*meshes)[m];
-    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) {
-      continue;
-    }
-    for (std::size_t p = 0; p < mesh["primitives"].size(); ++p) {
-      const nlohmann::json& primitive = mesh["primitives"][p];
-      if (primitive.is_object() && primitive.contains("mode") && primitive["mode"] == 2) {
-        throw InputError(file.string() + ": mesh " + std::to_string(m) + " primitive " +
-                         std::to_string(p) +
-                         " is a LINE_LOOP (mode 2), which the glTF reader cannot read safely; "
-                         "a body needs triangles: export it without line loops");
-      }
-    }
-  }
+  check_gltf_primitives(gltf, file);
 }
 
 // A glTF file checked before Assimp sees it. A binary's header and chunk
