@@ -31,7 +31,7 @@ toile_test(warp_tests warp/control_mesh_test.cpp warp/curve_test.cpp
            warp/inverse_bilinear_test.cpp warp/two_pass_test.cpp)
 toile_test(mapping_tests mapping/region_test.cpp mapping/fabric_test.cpp
            mapping/mapper_test.cpp mapping/document_test.cpp)
-toile_test(cli_tests cli/cli_test.cpp cli/catalog_cli_test.cpp)
+toile_test(cli_tests cli/cli_test.cpp cli/catalog_cli_test.cpp cli/cli_outputs_test.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/pattern/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mesh/tests.cmake)

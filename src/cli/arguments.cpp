@@ -2,6 +2,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "toile/file_io.hpp"
 
 namespace toile::cli {
 
@@ -11,6 +12,29 @@ void refuse_empty_arguments(const std::vector<std::string>& args) {
       throw UsageError("argument " + std::to_string(i + 1) +
                        " is empty (a file name or value was expected)");
     }
+  }
+}
+
+std::filesystem::path output_path(const std::string& arg) {
+  return arg == "-" ? std::filesystem::path(kStandardOutputPath) : std::filesystem::path(arg);
+}
+
+bool refuse_two_standard_outputs(std::initializer_list<NamedOutput> outputs) {
+  std::string first;
+  for (const NamedOutput& o : outputs) {
+    if (*o.value != "-") continue;
+    if (!first.empty()) {
+      throw UsageError(first + " and " + std::string(o.option) +
+                       " both go to standard output (-); give one of them a file");
+    }
+    first = o.option;
+  }
+  return !first.empty();
+}
+
+void refuse_standard_output_folder(std::string_view option, const std::string& value) {
+  if (value == "-") {
+    throw UsageError(std::string(option) + " names a folder; it cannot be standard output (-)");
   }
 }
 

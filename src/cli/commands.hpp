@@ -4,7 +4,9 @@
 // the process exit code (0 success, 1 bad input files) and may throw
 // toile::InputError / toile::OutputError, which main() reports.
 
+#include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,6 +31,25 @@ using Runner = std::function<int()>;
 /// option cluster (`toile map "" "" -mesh`; found by fuzzing). main() and
 /// the fuzz target check before parsing.
 void refuse_empty_arguments(const std::vector<std::string>& args);
+
+/// The path to write an output named on the command line: "-" is the
+/// process's standard output (file_io.hpp's kStandardOutputPath).
+std::filesystem::path output_path(const std::string& arg);
+
+/// An output option and the value given for it, for
+/// refuse_two_standard_outputs.
+struct NamedOutput {
+  std::string_view option;
+  const std::string* value;
+};
+
+/// Throws UsageError when more than one output is "-" (they would be mixed
+/// on standard output); returns whether one is, so that the command sends
+/// its messages to stderr.
+bool refuse_two_standard_outputs(std::initializer_list<NamedOutput> outputs);
+
+/// Throws UsageError for a folder option given as "-".
+void refuse_standard_output_folder(std::string_view option, const std::string& value);
 
 Runner add_map_command(CLI::App& app);
 Runner add_demo_command(CLI::App& app);

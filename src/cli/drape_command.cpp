@@ -64,7 +64,7 @@ void draw_fit_map_legend(cv::Mat& bgr) {
 // Front, back, left, right and three-quarter views of the dressed body; as
 // a fit map, the garment coloured by its strain, with a legend.
 void write_renders(const fs::path& dir, const DrapeBody& body, const ClothModel& cloth, int size,
-                   bool fit_map, bool quiet) {
+                   bool fit_map, std::FILE* messages) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw OutputError("cannot create " + dir.string() + ": " + ec.message());
@@ -90,7 +90,7 @@ void write_renders(const fs::path& dir, const DrapeBody& body, const ClothModel&
     if (fit_map) draw_fit_map_legend(bgr);
     const fs::path file = dir / (std::string(render::view_name(view)) + ".png");
     save_image(file, bgr);
-    if (!quiet) std::printf("wrote %s\n", file.c_str());
+    if (messages != nullptr) std::fprintf(messages, "wrote %s\n", file.c_str());
   }
 }
 
@@ -158,6 +158,12 @@ int run_drape(const DrapeJob& job) {
   if (!job.body.empty() && !job.avatar.empty()) {
     throw UsageError("give either --body or --avatar, not both");
   }
+  const bool to_stdout = refuse_two_standard_outputs(
+      {{"-o", &job.glb}, {"--obj", &job.obj}, {"--report", &job.report}});
+  refuse_standard_output_folder("--renders", job.renders);
+  refuse_standard_output_folder("--fit-map", job.fit_map);
+  // With an output on standard output, the messages go to stderr.
+  std::FILE* const messages = job.quiet ? nullptr : to_stdout ? stderr : stdout;
   DrapeSettings settings;
   settings.grid_cm = job.grid_cm;
   settings.collider.use_octree = !job.no_octree;
@@ -196,12 +202,12 @@ int run_drape(const DrapeJob& job) {
   DrapeReport& report = result.report;
   report.notes.insert(report.notes.begin(), notes.begin(), notes.end());
 
-  if (!job.glb.empty()) write_drape_glb(job.glb, body, result.cloth);
-  if (!job.obj.empty()) write_drape_obj(job.obj, body, result.cloth);
+  if (!job.glb.empty()) write_drape_glb(output_path(job.glb), body, result.cloth);
+  if (!job.obj.empty()) write_drape_obj(output_path(job.obj), body, result.cloth);
   if (!job.renders.empty())
-    write_renders(job.renders, body, result.cloth, job.render_size, false, job.quiet);
+    write_renders(job.renders, body, result.cloth, job.render_size, false, messages);
   if (!job.fit_map.empty())
-    write_renders(job.fit_map, body, result.cloth, job.render_size, true, job.quiet);
+    write_renders(job.fit_map, body, result.cloth, job.render_size, true, messages);
   if (!job.report.empty()) {
     nlohmann::json j = drape_report_json(report);
     j["garment"] = garment.name;
@@ -209,19 +215,20 @@ int run_drape(const DrapeJob& job) {
     j["fabric"] = fabric;
     if (!piece_fabric_names.empty()) j["piece_fabrics"] = piece_fabric_names;
     j["grid_cm"] = job.grid_cm;
-    write_file_atomically(job.report, j.dump(2) + "\n");
+    write_file_atomically(output_path(job.report), j.dump(2) + "\n");
   }
-  if (!job.quiet) {
-    for (const std::string& n : report.notes) std::printf("note: %s\n", n.c_str());
-    std::printf(
+  if (messages != nullptr) {
+    for (const std::string& n : report.notes) std::fprintf(messages, "note: %s\n", n.c_str());
+    std::fprintf(
+        messages,
         "draped %s on %s: %d particles, %d body triangles, %.2f s (sewing %.2f s, settling %.2f "
         "s), seam gap %.2f mm, %d particles inside the body, strain p99 %.3f\n",
         garment.name.c_str(), body.source.c_str(), report.particles, report.body_triangles,
         report.seconds_total, report.seconds_sewing, report.seconds_settle, report.seam_gap_max_mm,
         report.penetrating_particles, report.strain_p99);
-    if (!job.glb.empty()) std::printf("wrote %s\n", job.glb.c_str());
-    if (!job.obj.empty()) std::printf("wrote %s\n", job.obj.c_str());
-    if (!job.report.empty()) std::printf("wrote %s\n", job.report.c_str());
+    for (const std::string* out : {&job.glb, &job.obj, &job.report}) {
+      if (!out->empty() && *out != "-") std::fprintf(messages, "wrote %s\n", out->c_str());
+    }
   }
   if (!report.sewn && job.stop_after != DrapeStage::kArranged) {
     std::fprintf(stderr, "toile: the seams did not close (largest gap %.2f mm)\n",
@@ -290,16 +297,18 @@ Runner add_drape_command(CLI::App& app) {
       ->default_str("draped");
   cmd->add_flag("--no-octree", job->no_octree,
                 "Test every body triangle (the brute-force reference)");
-  cmd->add_option("-o,--output", job->glb, "glTF binary of the dressed body")
+  cmd->add_option("-o,--output", job->glb,
+                  "glTF binary of the dressed body (- for standard output)")
       ->capture_default_str();
-  cmd->add_option("--obj", job->obj, "OBJ of the dressed body (objects body and garment)");
+  cmd->add_option("--obj", job->obj,
+                  "OBJ of the dressed body (objects body and garment; - for standard output)");
   cmd->add_option("--renders", job->renders, "Folder for front/back/left/right/three-quarter PNGs");
   cmd->add_option("--fit-map", job->fit_map,
                   "Folder for the same views with the garment coloured by strain (±10%)");
   cmd->add_option("--render-size", job->render_size, "Render width and height (px)")
       ->check(CLI::Range(16, render::max_render_size))
       ->capture_default_str();
-  cmd->add_option("--report", job->report, "JSON report of the run");
+  cmd->add_option("--report", job->report, "JSON report of the run (- for standard output)");
   cmd->add_flag("-q,--quiet", job->quiet, "No progress line or summary");
   return [job] { return run_drape(*job); };
 }

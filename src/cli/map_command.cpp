@@ -10,7 +10,6 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "cli/catalog_refs.hpp"
 #include "cli/commands.hpp"
@@ -29,6 +28,7 @@ namespace {
 struct MapOptions {
   std::string document;
   std::string output;
+  std::string format;  ///< the image format when -o has no extension (PNG by default)
   std::string report;
   // One region without a document.
   std::string photo, fabric, region, mesh = "4x4", shading = "ratio", save_doc;
@@ -144,9 +144,15 @@ void apply_px_per_repeat(const MapOptions& o, const FabricSet& fabrics, MappingD
 }
 
 int run_map(const MapOptions& o) {
-  if (!cv::haveImageWriter(o.output)) {
-    throw UsageError("-o " + o.output +
-                     ": unknown image format (use .png, .jpg, .tif, .bmp or .webp)");
+  refuse_two_standard_outputs(
+      {{"-o", &o.output}, {"--report", &o.report}, {"--save-doc", &o.save_doc}});
+  const fs::path output = output_path(o.output);
+  try {
+    image_format_of(output, o.format);
+  } catch (const OutputError&) {
+    throw UsageError("-o " + o.output + ": unknown image format '" +
+                     (o.format.empty() ? output.extension().string() : o.format) +
+                     "' (use png, jpg, tif, bmp or webp; --format names it)");
   }
   const bool from_document = !o.document.empty();
   if (from_document == !o.photo.empty()) {
@@ -198,14 +204,14 @@ int run_map(const MapOptions& o) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  save_image(o.output, result);
+  save_image(output, result, 95, o.format);
   if (!o.save_doc.empty()) {
     MappingDocument saved = doc;
     if (!from_document) {  // the same document with paths relative to where it is saved
       saved = document_from_options(o, photo.rows, fs::path(o.save_doc));
       apply_px_per_repeat(o, fabrics, saved);
     }
-    save_mapping_document(saved, o.save_doc);
+    save_mapping_document(saved, output_path(o.save_doc));
   }
   if (!o.report.empty()) {
     const nlohmann::json report = {
@@ -213,7 +219,7 @@ int run_map(const MapOptions& o) {
         {"regions", stats.regions}, {"mapped_pixels", stats.mapped_pixels},
         {"seconds", seconds},       {"output", o.output},
     };
-    write_file_atomically(o.report, report.dump(2) + "\n");
+    write_file_atomically(output_path(o.report), report.dump(2) + "\n");
   }
   return 0;
 }
@@ -225,10 +231,16 @@ Runner add_map_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "map", "Map a fabric onto a photo: render a mapping document, or one region given here");
   cmd->add_option("document", o->document, "Mapping document (XML, or document:NAME) to render");
-  cmd->add_option("-o,--output", o->output, "Output image (.png, .jpg, .tif, .bmp, .webp)")
+  cmd->add_option("-o,--output", o->output,
+                  "Output image (.png, .jpg, .tif, .bmp, .webp), or - for standard output")
       ->required();
+  cmd->add_option("--format", o->format,
+                  "Image format of -o when its name has no extension: png (default), jpg, tif, "
+                  "bmp, webp")
+      ->check(CLI::IsMember({"png", "jpg", "jpeg", "tif", "tiff", "bmp", "webp"}));
   cmd->add_option("--report", o->report,
-                  "Write a JSON report: width, height, regions, mapped_pixels, seconds");
+                  "Write a JSON report (width, height, regions, mapped_pixels, seconds), or - for "
+                  "standard output");
   auto* grp = cmd->add_option_group("One region without a document");
   grp->add_option("--photo", o->photo, "Model photo (a file or photo:NAME)");
   grp->add_option("--fabric", o->fabric,

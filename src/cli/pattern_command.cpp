@@ -25,11 +25,14 @@ namespace {
 // pattern JSON from GarmentCode's.
 enum class Format { kCloth, kJson };
 
-Format format_of(const std::string& path) {
-  const std::string ext = fs::path(path).extension().string();
+// `format` (cloth or json), when given, names an output's format whatever
+// its name (standard output has none).
+Format format_of(const std::string& path, const std::string& format = {}) {
+  const std::string ext = format.empty() ? fs::path(path).extension().string() : "." + format;
   if (ext == ".cloth") return Format::kCloth;
   if (ext != ".json") {
-    throw UsageError(path + ": unknown pattern format (use .cloth or .json)");
+    throw UsageError(path + ": unknown pattern format (use .cloth or .json" +
+                     (path == "-" ? std::string(", and --format for -") : std::string()) + ")");
   }
   return Format::kJson;
 }
@@ -123,8 +126,8 @@ int run_info(const std::string& path, double grid_cm, bool json) {
   return 0;
 }
 
-void save_any(const Pattern& pattern, const std::string& out, double grid_cm) {
-  if (format_of(out) == Format::kCloth) {
+void save_any(const Pattern& pattern, const fs::path& out, Format format, double grid_cm) {
+  if (format == Format::kCloth) {
     ClothFile f;
     f.grid_cm = grid_cm;
     for (const Garment& g : pattern.garments) {
@@ -140,17 +143,22 @@ void save_any(const Pattern& pattern, const std::string& out, double grid_cm) {
   }
 }
 
-int run_convert(const std::string& in, const std::string& out, double grid_cm) {
+int run_convert(const std::string& in, const std::string& out, const std::string& format,
+                double grid_cm) {
   // The readers have validated the garments; seams may differ in length on
   // purpose (gathers), which `info` reports.
   format_of(in);  // an unknown extension is a usage error (exit code 2)
+  const Format out_format = format_of(out, format);
   const PatternFile loaded = load_pattern_file(in);
-  if (loaded.cloth && format_of(out) == Format::kCloth) {
-    save_cloth(*loaded.cloth, out);  // .cloth to .cloth: the file as it is
+  const fs::path target = output_path(out);
+  if (loaded.cloth && out_format == Format::kCloth) {
+    save_cloth(*loaded.cloth, target);  // .cloth to .cloth: the file as it is
   } else {
-    save_any(loaded.pattern, out, loaded.cloth ? loaded.cloth->grid_cm : grid_cm);
+    save_any(loaded.pattern, target, out_format, loaded.cloth ? loaded.cloth->grid_cm : grid_cm);
   }
-  std::printf("wrote %s (%zu garment(s))\n", out.c_str(), loaded.pattern.garments.size());
+  // With the pattern on standard output, the message goes to stderr.
+  std::fprintf(out == "-" ? stderr : stdout, "wrote %s (%zu garment(s))\n", out.c_str(),
+               loaded.pattern.garments.size());
   return 0;
 }
 
@@ -162,7 +170,7 @@ int run_samples(const std::string& dir, double grid_cm) {
     const Pattern p{{make_sample_garment(name)}};
     for (const char* ext : {".json", ".cloth"}) {
       const std::string path = (fs::path(dir) / (name + ext)).string();
-      save_any(p, path, grid_cm);
+      save_any(p, path, format_of(path), grid_cm);
       std::printf("wrote %s\n", path.c_str());
     }
   }
@@ -173,7 +181,7 @@ int run_samples(const std::string& dir, double grid_cm) {
 
 Runner add_pattern_command(CLI::App& app) {
   struct Options {
-    std::string file, out, dir = "data/garments";
+    std::string file, out, format, dir = "data/garments";
     double grid_cm = 2.0;
     bool json = false;
   };
@@ -190,7 +198,10 @@ Runner add_pattern_command(CLI::App& app) {
   CLI::App* convert =
       cmd->add_subcommand("convert", ".cloth <-> pattern JSON; GarmentCode JSON -> either");
   convert->add_option("in", o->file, "Input pattern")->required();
-  convert->add_option("out", o->out, "Output: .cloth or .json (Toile pattern JSON)")->required();
+  convert->add_option("out", o->out, "Output: .cloth or .json (Toile pattern JSON), or -")
+      ->required();
+  convert->add_option("--format", o->format, "Output format whatever its name: cloth or json")
+      ->check(CLI::IsMember({"cloth", "json"}));
   convert->add_option("--grid-cm", o->grid_cm, "Grid spacing when writing .cloth")
       ->check(CLI::Range(0.1, 50.0))
       ->capture_default_str();
@@ -202,7 +213,7 @@ Runner add_pattern_command(CLI::App& app) {
       ->capture_default_str();
   return [o, info, convert, samples] {
     if (info->parsed()) return run_info(o->file, o->grid_cm, o->json);
-    if (convert->parsed()) return run_convert(o->file, o->out, o->grid_cm);
+    if (convert->parsed()) return run_convert(o->file, o->out, o->format, o->grid_cm);
     if (samples->parsed()) return run_samples(o->dir, o->grid_cm);
     return 2;
   };

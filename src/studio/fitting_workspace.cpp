@@ -17,6 +17,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "studio/fitting_view.hpp"
+#include "studio/image_convert.hpp"
 #include "studio/theme.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/drape/drape_output.hpp"
@@ -614,13 +615,16 @@ void FittingWorkspace::export_views(const fs::path& dir) {
   for (const render::View v : render::all_views) {
     view_->set_view(v);
     const fs::path file = dir / (std::string(render::view_name(v)) + ".png");
-    if (!view_->snapshot().save(QString::fromStdString(file.string()), "PNG"))
-      failed << QString::fromStdString(file.string());
+    try {
+      save_png(view_->snapshot(), file);
+    } catch (const OutputError& e) {
+      failed << QString::fromUtf8(e.what());
+    }
   }
   view_->orbit(az, el);
   view_->set_zoom(zoom);
   if (!failed.isEmpty()) {
-    emit error(tr("Export views"), tr("Cannot write %1").arg(failed.join(", ")));
+    emit error(tr("Export views"), failed.join("\n"));
   } else {
     emit status(tr("Wrote five views to %1").arg(QString::fromStdString(dir.string())));
   }

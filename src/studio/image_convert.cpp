@@ -2,7 +2,11 @@
 
 #include <algorithm>
 
+#include <QBuffer>
 #include <opencv2/imgproc.hpp>
+
+#include "toile/error.hpp"
+#include "toile/file_io.hpp"
 
 namespace toile::studio {
 
@@ -33,6 +37,17 @@ QImage thumbnail(const cv::Mat& bgr, int side) {
   cv::Mat small = bgr;
   if (s < 1.0) cv::resize(bgr, small, cv::Size(), s, s, cv::INTER_AREA);
   return to_qimage(small);
+}
+
+void save_png(const QImage& image, const std::filesystem::path& file) {
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  if (!image.save(&buffer, "PNG")) {
+    throw OutputError("cannot write " + file.string() + ": the image cannot be encoded as PNG");
+  }
+  write_file_atomically(
+      file, std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
 }
 
 }  // namespace toile::studio

@@ -30,6 +30,7 @@
 #include "studio/fabric_window.hpp"
 #include "studio/fitting_view.hpp"
 #include "studio/fitting_workspace.hpp"
+#include "studio/image_convert.hpp"
 #include "studio/pattern_workspace.hpp"
 #include "studio/photo_piece.hpp"
 #include "studio/preview.hpp"
@@ -49,6 +50,18 @@ constexpr int kMaxRecent = 8;
 
 QString q(const fs::path& p) {
   return QString::fromStdString(p.string());
+}
+
+// --screenshot: writes the shot; the exit code of the studio (0, or 1 with
+// the reason on stderr).
+int save_screenshot(const QImage& shot, const fs::path& png) {
+  try {
+    save_png(shot, png);
+    return 0;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "toile-studio: --screenshot: %s\n", e.what());
+    return 1;
+  }
 }
 
 // A document to open: parsed on the GUI thread (the XML is small), its
@@ -853,11 +866,8 @@ void MainWindow::screenshot_when_ready(const fs::path& png) {
 }
 
 void MainWindow::screenshot_after_show(const fs::path& png) {
-  QTimer::singleShot(300, this, [this, png] {
-    const bool ok = grab().toImage().save(q(png), "PNG");
-    if (!ok) std::fprintf(stderr, "toile-studio: --screenshot: cannot write %s\n", png.c_str());
-    QCoreApplication::exit(ok ? 0 : 1);
-  });
+  QTimer::singleShot(
+      300, this, [this, png] { QCoreApplication::exit(save_screenshot(grab().toImage(), png)); });
 }
 
 void MainWindow::screenshot_fitting_when_shown(const fs::path& png, bool draped) {
@@ -873,10 +883,7 @@ void MainWindow::screenshot_fitting_when_shown(const fs::path& png, bool draped)
     screenshot_.reset();
     QTimer::singleShot(100, this, [this, out] {
       fitting()->view()->wait_drawn();
-      const QImage shot = grab().toImage();
-      const bool ok = shot.save(q(out), "PNG");
-      if (!ok) std::fprintf(stderr, "toile-studio: --screenshot: cannot write %s\n", out.c_str());
-      QCoreApplication::exit(ok ? 0 : 1);
+      QCoreApplication::exit(save_screenshot(grab().toImage(), out));
     });
   });
 }
@@ -887,12 +894,8 @@ void MainWindow::try_screenshot() {
   const fs::path out = *screenshot_;
   screenshot_.reset();
   // One more event-loop turn so that the last result is painted.
-  QTimer::singleShot(50, this, [this, out] {
-    const QImage shot = grab().toImage();
-    const bool ok = shot.save(q(out), "PNG");
-    if (!ok) std::fprintf(stderr, "toile-studio: --screenshot: cannot write %s\n", out.c_str());
-    QCoreApplication::exit(ok ? 0 : 1);
-  });
+  QTimer::singleShot(
+      50, this, [this, out] { QCoreApplication::exit(save_screenshot(grab().toImage(), out)); });
 }
 
 }  // namespace toile::studio

@@ -23,75 +23,17 @@
 #include <string>
 #include <thread>
 
+#include "faults/save_kinds.hpp"
 #include "test_util.hpp"
 #include "toile/error.hpp"
-#include "toile/file_io.hpp"
-#include "toile/mapping/document.hpp"
-#include "toile/mapping/sample_scene.hpp"
-#include "toile/mesh/mesh_io.hpp"
-#include "toile/pattern/cloth_format.hpp"
-#include "toile/pattern/pattern_json.hpp"
-#include "toile/pattern/sample_garments.hpp"
 
 namespace toile {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// One kind of document: saves version 0 or 1 of itself to a path.
-struct SaveKind {
-  const char* name;
-  const char* file;
-  std::function<void(int version, const fs::path&)> save;
-};
-
-// Two versions of each, different in content and in length.
-std::vector<SaveKind> save_kinds() {
-  return {
-      {"mapping document", "doc.xml",
-       [](int version, const fs::path& p) {
-         MappingDocument doc = make_sample_scene().document;
-         doc.regions[0].name = version == 0 ? "dress" : "dress-with-a-much-longer-name";
-         if (version == 1) doc.regions.push_back(doc.regions[0]);
-         save_mapping_document(doc, p);
-       }},
-      {"pattern JSON", "pattern.json",
-       [](int version, const fs::path& p) {
-         Pattern pattern;
-         pattern.garments = {make_sample_garment(version == 0 ? "straight_skirt" : "tshirt")};
-         save_pattern_json(pattern, p);
-       }},
-      {".cloth", "garment.cloth",
-       [](int version, const fs::path& p) {
-         ClothFile file;
-         file.grid_cm = 2;
-         file.garments = {
-             garment_to_cloth(make_sample_garment(version == 0 ? "aline_skirt" : "tshirt"), 2)};
-         file.workspace_width = file.workspace_height = 100;
-         save_cloth(file, p);
-       }},
-      {"glTF binary", "dressed.glb",
-       [](int version, const fs::path& p) {
-         NamedMesh grid;
-         grid.name = "garment";
-         const int n = version == 0 ? 20 : 60;
-         for (int j = 0; j <= n; ++j)
-           for (int i = 0; i <= n; ++i) grid.mesh.positions.emplace_back(i, j, 0);
-         for (int j = 0; j < n; ++j)
-           for (int i = 0; i < n; ++i) {
-             const int a = j * (n + 1) + i;
-             grid.mesh.triangles.push_back({a, a + 1, a + n + 2});
-             grid.mesh.triangles.push_back({a, a + n + 2, a + n + 1});
-           }
-         write_glb(p, {&grid, 1});
-       }},
-  };
-}
+using test::save_kinds;
+using test::SaveKind;
+using test::slurp;
 
 // What each version looks like on disk, saved once without faults.
 std::array<std::string, 2> reference_bytes(const SaveKind& kind, const fs::path& dir) {
@@ -131,14 +73,14 @@ TEST(SaveFaults, KilledMidSaveLeavesTheOldFileOrTheNewOneNeverATornOne) {
     }
     EXPECT_EQ(torn, 0) << "of " << kTrials << " kills";
     EXPECT_EQ(killed_mid_run, kTrials);
-    // Each kill may leave one temporary file beside the target, never the
-    // target half-written; they are hidden (".name.tmp-…") and reused by
-    // nothing.
+    // A kill may leave a hidden temporary file (".name.tmp-…") beside the
+    // target, never the target half-written; the next save into the folder
+    // removes those of dead processes, so at most the last kill's is left.
     int leftovers = 0;
     for (const auto& f : fs::directory_iterator(dir.path()))
       if (f.path().filename().string().rfind("." + std::string(kind.file) + ".tmp-", 0) == 0)
         ++leftovers;
-    EXPECT_LE(leftovers, kTrials);
+    EXPECT_LE(leftovers, 1);
   }
 }
 

@@ -1,1 +1,2 @@
-toile_module_test(fault_tests LIBRARIES toile_drape SOURCES faults/save_faults_test.cpp)
+toile_module_test(fault_tests LIBRARIES toile_drape
+                  SOURCES faults/save_faults_test.cpp faults/save_targets_test.cpp)

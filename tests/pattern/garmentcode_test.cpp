@@ -292,6 +292,7 @@ constexpr Expected kFiles[] = {
     {"garmentcode/dress_pencil_specification.json", 6, 23},
     {"garmentcode/flare_skirt_specification.json", 4, 6},
     {"garmentcode/hoody_mean_specification.json", 6, 12},
+    {"garmentcode/js_mean_all_specification.json", 12, 57},
     {"garment_pattern_generator/basic_tee/tee.json", 6, 12},
     {"garment_pattern_generator/combos/dress_sleeveless.json", 4, 10},
     {"garment_pattern_generator/pants/pants_straight_sides.json", 4, 6},
@@ -321,6 +322,8 @@ constexpr Uneven kUneven[] = {
     {"garmentcode/dress_pencil_specification.json", 21, 5.936, 4.559},
     {"garmentcode/dress_pencil_specification.json", 22, 10.641, 8.172},
     {"garmentcode/flare_skirt_specification.json", 4, 45.877, 42.167},
+    {"garmentcode/js_mean_all_specification.json", 3, 23.568, 25.960},
+    {"garmentcode/js_mean_all_specification.json", 8, 23.568, 25.960},
 };
 
 fs::path patterns_dir() {

@@ -49,3 +49,13 @@ target_compile_definitions(studio_pattern_tests PRIVATE TOILE_SHARED_DATA="${TOI
 add_test(NAME studio_pattern_tests COMMAND studio_pattern_tests)
 set_tests_properties(studio_pattern_tests PROPERTIES TIMEOUT 300 ENVIRONMENT
   "QT_QPA_PLATFORM=offscreen;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/studio/lsan.supp")
+
+# Save, Export and the studio's PNGs into every kind of target (a gtest
+# program with a QApplication of its own, offscreen).
+add_executable(studio_save_tests studio/studio_save_test.cpp)
+target_link_libraries(studio_save_tests PRIVATE toile_studio_lib toile_warnings Qt6::Test GTest::gtest)
+target_include_directories(studio_save_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(studio_save_tests PRIVATE TOILE_SHARED_DATA="${TOILE_SHARED_DATA}")
+add_test(NAME studio_save_tests COMMAND studio_save_tests)
+set_tests_properties(studio_save_tests PROPERTIES TIMEOUT 300 ENVIRONMENT
+  "QT_QPA_PLATFORM=offscreen;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/studio/lsan.supp")

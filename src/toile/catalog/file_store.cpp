@@ -19,12 +19,6 @@ fs::path sharded(const fs::path& dir, std::string_view name, std::string_view ex
   return dir / std::string(name.substr(0, 2)) / (std::string(name) + std::string(ext));
 }
 
-// write_file_atomically's temporary files: ".<name>.tmp-<random>".
-bool is_temp_file(const fs::path& p) {
-  const std::string name = p.filename().string();
-  return name.starts_with('.') && name.find(".tmp-") != std::string::npos;
-}
-
 void create_dirs(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -103,7 +97,8 @@ FileStore::Listing FileStore::scan() const {
     for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
          it.increment(ec)) {
       if (!it->is_regular_file(ec)) continue;
-      (is_temp_file(it->path()) ? out.temp_files : *list).push_back(it->path());
+      (is_save_temp_name(it->path().filename().string()) ? out.temp_files : *list)
+          .push_back(it->path());
     }
   }
   for (auto* list : {&out.files, &out.temp_files, &out.thumbnails}) {

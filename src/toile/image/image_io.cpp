@@ -139,13 +139,6 @@ std::optional<cv::Size> sniff_tiff(std::span<const unsigned char> b) {
   return clamped_size(*width, *height);
 }
 
-bool jpeg_like(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  return ext == ".jpg" || ext == ".jpeg";
-}
-
 }  // namespace
 
 std::optional<cv::Size> sniff_image_size(std::span<const unsigned char> bytes) {
@@ -236,17 +229,34 @@ cv::Mat load_image(const std::filesystem::path& path) {
                       path.string());
 }
 
-void save_image(const std::filesystem::path& path, const cv::Mat& bgr, int jpeg_quality) {
+std::string image_format_of(const std::filesystem::path& path, std::string_view format) {
+  std::string f(format.empty() ? path.extension().string() : std::string(format));
+  if (f.starts_with('.')) f.erase(0, 1);
+  std::transform(f.begin(), f.end(), f.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  if (f.empty()) return "png";
+  if (f == "jpeg") return "jpg";
+  if (f == "tiff") return "tif";
+  for (const char* known : {"png", "jpg", "bmp", "tif", "webp"}) {
+    if (f == known) return f;
+  }
+  throw OutputError("cannot write " + path.string() + ": unknown image format '" + f +
+                    "' (use png, jpg, tif, bmp or webp)");
+}
+
+void save_image(const std::filesystem::path& path, const cv::Mat& bgr, int jpeg_quality,
+                std::string_view format) {
+  const std::string f = image_format_of(path, format);
   std::vector<unsigned char> encoded;
   std::vector<int> params;
-  if (jpeg_like(path)) params = {cv::IMWRITE_JPEG_QUALITY, jpeg_quality};
+  if (f == "jpg") params = {cv::IMWRITE_JPEG_QUALITY, jpeg_quality};
   bool ok = false;
   try {
-    ok = cv::imencode(path.extension().string(), bgr, encoded, params);
+    ok = cv::imencode("." + f, bgr, encoded, params);
   } catch (const cv::Exception& e) {
     throw OutputError("cannot write " + path.string() + ": " + e.what());
   }
-  if (!ok) throw OutputError("cannot write " + path.string() + ": unsupported image format");
+  if (!ok) throw OutputError("cannot write " + path.string() + ": cannot encode as " + f);
   write_file_atomically(
       path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()));
 }

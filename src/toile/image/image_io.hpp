@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include <opencv2/core.hpp>
 
@@ -32,8 +33,14 @@ cv::Mat decode_image(std::span<const unsigned char> bytes, const std::string& na
 /// Reads an image file into 8-bit BGR; throws InputError naming the file.
 cv::Mat load_image(const std::filesystem::path& path);
 
-/// Writes an 8-bit BGR image atomically; the format follows the extension
-/// (.png, .jpg/.jpeg, .bmp, .tif/.tiff, .webp). Throws OutputError.
-void save_image(const std::filesystem::path& path, const cv::Mat& bgr, int jpeg_quality = 95);
+/// The image format to write `path` in: `format` when given, else the
+/// path's extension, else PNG; one of "png", "jpg", "bmp", "tif", "webp"
+/// (".jpeg" and ".tiff" spelled as those). Throws OutputError for another.
+std::string image_format_of(const std::filesystem::path& path, std::string_view format = {});
+
+/// Writes an 8-bit BGR image through write_file_atomically, in the format
+/// image_format_of gives. Throws OutputError.
+void save_image(const std::filesystem::path& path, const cv::Mat& bgr, int jpeg_quality = 95,
+                std::string_view format = {});
 
 }  // namespace toile
