@@ -26,6 +26,12 @@ struct UsageError : std::runtime_error {
 
 using Runner = std::function<int()>;
 
+/// The exit codes of every command (README, "Exit codes").
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 1;  ///< bad input, or an output that cannot be written
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitQualityFailed = 3;  ///< the result failed its quality checks
+
 /// Throws UsageError for an empty argument: none of the commands takes
 /// one, and CLI11 2.3 loops forever on two empty arguments before a short
 /// option cluster (`toile map "" "" -mesh`; found by fuzzing). main() and
@@ -77,7 +83,8 @@ struct DrapeJob {
   bool quiet = false;
 };
 
-/// Runs a drape job; returns 0, or 1 when the seams did not close (the
+/// Runs a drape job; returns 0, or kExitQualityFailed when the drape's
+/// verdict is failed or, stopped after sewing, its seams did not close (the
 /// outputs are still written).
 int run_drape(const DrapeJob& job);
 

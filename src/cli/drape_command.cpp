@@ -222,18 +222,25 @@ int run_drape(const DrapeJob& job) {
     std::fprintf(
         messages,
         "draped %s on %s: %d particles, %d body triangles, %.2f s (sewing %.2f s, settling %.2f "
-        "s), seam gap %.2f mm, %d particles inside the body, strain p99 %.3f\n",
+        "s), seam gap %.2f mm, %d particles inside the body, strain p99 %.3f; verdict %s\n",
         garment.name.c_str(), body.source.c_str(), report.particles, report.body_triangles,
         report.seconds_total, report.seconds_sewing, report.seconds_settle, report.seam_gap_max_mm,
-        report.penetrating_particles, report.strain_p99);
+        report.penetrating_particles, report.strain_p99, std::string(verdict_name(report)).c_str());
     for (const std::string* out : {&job.glb, &job.obj, &job.report}) {
       if (!out->empty() && *out != "-") std::fprintf(messages, "wrote %s\n", out->c_str());
     }
   }
-  if (!report.sewn && job.stop_after != DrapeStage::kArranged) {
+  if (!report.sewn && job.stop_after == DrapeStage::kSewn) {
     std::fprintf(stderr, "toile: the seams did not close (largest gap %.2f mm)\n",
                  report.seam_gap_max_mm);
-    return 1;
+    return kExitQualityFailed;
+  }
+  if (report.verdict && !report.verdict->ok) {
+    std::fprintf(stderr, "toile: the drape failed its quality checks:\n");
+    for (const std::string& why : report.verdict->reasons) {
+      std::fprintf(stderr, "toile:   %s\n", why.c_str());
+    }
+    return kExitQualityFailed;
   }
   return 0;
 }

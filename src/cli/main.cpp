@@ -36,10 +36,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "toile: %s\n", e.what());
-    return 2;
+    return toile::cli::kExitUsage;
   } catch (const toile::cli::UsageError& e) {
     std::fprintf(stderr, "toile: %s\n", e.what());
-    return 2;
+    return toile::cli::kExitUsage;
   }
   try {
     for (auto& [sub, run] : runners) {
@@ -47,20 +47,20 @@ int main(int argc, char** argv) {
     }
   } catch (const toile::cli::UsageError& e) {
     std::fprintf(stderr, "toile: %s\n", e.what());
-    return 2;
+    return toile::cli::kExitUsage;
   } catch (const toile::InputError& e) {
     std::fprintf(stderr, "toile: %s\n", e.what());
-    return 1;
+    return toile::cli::kExitBadInput;
   } catch (const toile::OutputError& e) {
     std::fprintf(stderr, "toile: %s\n", e.what());
-    return 1;
+    return toile::cli::kExitBadInput;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "toile: out of memory\n");
-    return 1;
+    return toile::cli::kExitBadInput;
   } catch (const std::exception& e) {
     // A failure the checks above did not foresee: still one line, never an abort.
     std::fprintf(stderr, "toile: internal error: %s\n", e.what());
-    return 1;
+    return toile::cli::kExitBadInput;
   }
-  return 2;
+  return toile::cli::kExitUsage;
 }

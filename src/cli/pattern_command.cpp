@@ -37,6 +37,13 @@ Format format_of(const std::string& path, const std::string& format = {}) {
   return Format::kJson;
 }
 
+// "1.30:1".
+std::string ratio_text(double ratio) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f:1", ratio);
+  return text;
+}
+
 int run_info(const std::string& path, double grid_cm, bool json) {
   format_of(path);  // an unknown extension is a usage error (exit code 2)
   const PatternFile loaded = load_pattern_file(path);
@@ -83,7 +90,9 @@ int run_info(const std::string& path, double grid_cm, bool json) {
                                   {"b", s.b.piece},
                                   {"length_a_cm", c.length_a_cm},
                                   {"length_b_cm", c.length_b_cm},
-                                  {"mismatch_cm", c.mismatch_cm()}});
+                                  {"mismatch_cm", c.mismatch_cm()},
+                                  {"gather_ratio", c.gather_ratio()},
+                                  {"gathered", c.gathered()}});
       ++seams;
     }
     for (const ConstraintPoint& c : g.constraints) {
@@ -113,9 +122,12 @@ int run_info(const std::string& path, double grid_cm, bool json) {
   }
   std::printf("%zu seam(s)\n", seams);
   for (const auto& s : out["seam_list"]) {
-    std::printf("  %-40s %6.1f cm ~ %6.1f cm  mismatch %.2f cm\n",
+    std::printf("  %-40s %6.1f cm ~ %6.1f cm  mismatch %.2f cm%s\n",
                 s["name"].get<std::string>().c_str(), s["length_a_cm"].get<double>(),
-                s["length_b_cm"].get<double>(), s["mismatch_cm"].get<double>());
+                s["length_b_cm"].get<double>(), s["mismatch_cm"].get<double>(),
+                s["gathered"].get<bool>()
+                    ? ("  gathered " + ratio_text(s["gather_ratio"].get<double>())).c_str()
+                    : "");
   }
   std::printf("%zu constraint point(s)\n", out["constraint_points"].size());
   for (const auto& c : out["constraint_points"]) {

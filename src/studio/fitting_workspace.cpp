@@ -172,6 +172,9 @@ void FittingWorkspace::build_ui() {
   gap_label_ = new QLabel("—");
   readout->addRow(tr("Phase"), phase_label_);
   readout->addRow(tr("Seam gap"), gap_label_);
+  verdict_label_ = new QLabel("—");
+  verdict_label_->setWordWrap(true);
+  readout->addRow(tr("Verdict"), verdict_label_);
   sim->addLayout(readout);
   report_label_ = new QLabel;
   report_label_->setWordWrap(true);
@@ -517,20 +520,44 @@ void FittingWorkspace::on_finished(const DrapeOutcome& outcome) {
                                .arg(r.seconds_settle, 0, 'f', 2)
                                .arg(100 * r.strain_p99, 0, 'f', 1)
                                .arg(r.penetrating_particles));
-    emit status(tr("Draped in %1 s: %2")
+    show_verdict(r);
+    emit status(tr("Draped in %1 s: %2 · verdict %3")
                     .arg(r.seconds_total, 0, 'f', 2)
                     .arg(r.cancelled ? tr("stopped")
                          : r.at_rest ? tr("at rest")
-                                     : tr("not at rest")));
+                                     : tr("not at rest"))
+                    .arg(r.verdict && r.verdict->ok ? tr("ok") : tr("failed")));
   } else {
     phase_label_->setText(tr("Arranged"));
     gap_label_->setText("—");
+    verdict_label_->setText("—");
     emit status(
         tr("Arranged %1 pieces around the body: press Simulate").arg(garment_.pieces.size()));
   }
   show_result();
   update_buttons();
   emit shown(draped);
+}
+
+// The same verdict as `toile drape` gives: ok, or failed with its reasons.
+void FittingWorkspace::show_verdict(const DrapeReport& r) {
+  if (!r.verdict) {
+    verdict_label_->setText("—");
+    return;
+  }
+  if (r.verdict->ok) {
+    verdict_label_->setText(tr("OK"));
+    verdict_label_->setStyleSheet("color: #5fbf6f;");
+    return;
+  }
+  QStringList reasons;
+  for (const std::string& why : r.verdict->reasons) reasons << QString::fromStdString(why);
+  verdict_label_->setText(tr("Failed: %1").arg(reasons.join("; ")));
+  verdict_label_->setStyleSheet("color: #e0605a;");
+}
+
+QString FittingWorkspace::verdict_text() const {
+  return verdict_label_->text();
 }
 
 void FittingWorkspace::show_result() {

@@ -41,6 +41,8 @@ class FittingWorkspace : public QWidget {
   ~FittingWorkspace() override;
 
   FittingView* view() { return view_; }
+  /// The verdict row as shown ("OK", or "Failed: …"), for tests.
+  QString verdict_text() const;
   DrapeRunner* runner() { return &runner_; }
 
   /// The built-in avatar of that size (avatar_sizes()), made off the GUI thread.
@@ -105,6 +107,7 @@ class FittingWorkspace : public QWidget {
   void on_finished(const DrapeOutcome& outcome);
   void on_tick();
   void show_result();
+  void show_verdict(const DrapeReport& report);
   void update_buttons();
   bool need_result(const QString& what);
   void export_mesh(const std::filesystem::path& file, const QString& what,
@@ -117,7 +120,7 @@ class FittingWorkspace : public QWidget {
   QComboBox *avatar_box_ = nullptr, *garment_box_ = nullptr, *fabric_box_ = nullptr,
             *piece_box_ = nullptr, *piece_fabric_box_ = nullptr;
   QLabel *body_label_ = nullptr, *phase_label_ = nullptr, *gap_label_ = nullptr,
-         *report_label_ = nullptr;
+         *verdict_label_ = nullptr, *report_label_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QPushButton *simulate_ = nullptr, *pause_ = nullptr, *stop_ = nullptr, *reset_ = nullptr;
   QCheckBox* fit_map_box_ = nullptr;

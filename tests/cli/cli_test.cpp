@@ -154,7 +154,17 @@ TEST(Cli, PatternInfoConvertAndSamples) {
   ASSERT_EQ(j["pieces"].size(), 2u);
   EXPECT_EQ(j["pieces"][0]["name"], "front");
   EXPECT_GT(j["pieces"][0]["area_cm2"].get<double>(), 3000.0);
-  EXPECT_EQ(j["seams"], 4);
+  // The sides in two at the waist's notch; above it the front's bust length
+  // is eased into the back: a gathered seam, listed with its ratio.
+  EXPECT_EQ(j["seams"], 6);
+  bool eased = false;
+  for (const auto& seam : j["seam_list"]) {
+    if (seam["name"] != "front.right_side_top-back.left_side_top") continue;
+    eased = seam["gathered"].get<bool>();
+    EXPECT_NEAR(seam["gather_ratio"].get<double>(),
+                seam["length_a_cm"].get<double>() / seam["length_b_cm"].get<double>(), 1e-9);
+  }
+  EXPECT_TRUE(eased) << j["seam_list"].dump();
   std::size_t particles = 0;
   for (const auto& p : j["pieces"]) particles += p["particles"].get<std::size_t>();
   EXPECT_EQ(j["particles"].get<std::size_t>(), particles);
@@ -166,7 +176,7 @@ TEST(Cli, PatternInfoConvertAndSamples) {
   ASSERT_EQ(again.code, 0) << again.output;
   const auto k = nlohmann::json::parse(again.output);
   EXPECT_EQ(k["particles"], j["particles"]);
-  EXPECT_EQ(k["seams"], 4);
+  EXPECT_EQ(k["seams"], 6);
   ASSERT_EQ(run("pattern convert " + cloth + " " + (dir.path() / "d.json").string()).code, 0);
   // Bad files: exit 1 with the file named.
   std::ofstream(dir.path() / "bad.cloth") << "1\n10 10\n1\np 3 2\n1\n0 0 9\n";
@@ -249,15 +259,21 @@ TEST(Cli, DrapeRefusesBadBodiesAndPatternsAndWritesNothing) {
   EXPECT_NE(junk.output.find("junk.obj"), std::string::npos) << junk.output;
   EXPECT_FALSE(std::filesystem::exists(out));
 
-  // A skirt whose first seam sews the back's hem to the front's side.
+  // A skirt whose first seam sews the front's side (60 cm) to a 3 cm patch:
+  // a gather of 20:1, which no garment has.
   auto pattern = nlohmann::json::parse(
       slurp(std::string(TOILE_SOURCE_DIR) + "/data/garments/straight_skirt.json"));
-  pattern["garments"][0]["seams"][0]["b"]["from"] = 0;
-  pattern["garments"][0]["seams"][0]["b"]["to"] = 1;
+  nlohmann::json patch = pattern["garments"][0]["pieces"][0];
+  patch["name"] = "patch";
+  patch["outline"] = {{0, 0}, {3, 0}, {3, 3}, {0, 3}};
+  patch["edges"] = {{{"name", "e0"}, {"from", 0}, {"to", 1}}};
+  pattern["garments"][0]["pieces"].push_back(patch);
+  pattern["garments"][0]["seams"][0]["b"] = {{"piece", "patch"}, {"from", 0}, {"to", 1}};
   std::ofstream(dir.path() / "bad.json") << pattern.dump();
   const Outcome bad = run("drape --pattern " + (dir.path() / "bad.json").string() + " -o " + out);
   EXPECT_EQ(bad.code, 1) << bad.output;
   EXPECT_NE(bad.output.find("front.right_side-back.left_side"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("more than any garment gathers"), std::string::npos) << bad.output;
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_EQ(run("drape --avatar women-99 -o " + out).code, 1);
   EXPECT_EQ(run("drape --body a.obj --avatar women-38").code, 2);

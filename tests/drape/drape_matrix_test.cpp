@@ -3,8 +3,8 @@
 // body with no particle inside the body, every seam closed below 1 mm, at
 // rest, where a garment belongs (not a heap on the head), and with the
 // 99th-percentile strain below 10% (they measure 0.01–0.08: docs/benchmarks.md,
-// "Draping"). Slow (a dozen whole drapes): labelled `slow`, run by the dev
-// build only.
+// "Draping"), with the verdict ok (issue 15). Slow (a dozen whole drapes):
+// labelled `slow`, run by the dev build only.
 
 #include <gtest/gtest.h>
 
@@ -50,6 +50,13 @@ TEST_P(DrapeMatrix, ClosedOutsideAndUnstrained) {
       << "deepest " << r.report.penetration_max_mm << " mm";
   EXPECT_LT(r.report.strain_p99, 0.10);
   EXPECT_TRUE(r.report.at_rest) << "max speed " << r.report.max_speed << " m/s";
+  // And the verdict the report gives says so: whole, sewn after the merge
+  // too, every limb's pieces round their limb.
+  ASSERT_TRUE(r.report.verdict.has_value());
+  EXPECT_TRUE(r.report.verdict->ok)
+      << (r.report.verdict->reasons.empty() ? "" : r.report.verdict->reasons.front());
+  EXPECT_EQ(r.report.quality.holes(), 0);
+  EXPECT_LT(r.report.quality.seam_gap_after_merge_mm, 1.0);
   const bool skirt = garment_name.find("skirt") != std::string::npos;
   // Worn: a skirt spans the hips, a bodice hangs from the shoulders past the
   // waist; nothing rises more than 2 cm above the neck's narrowest section

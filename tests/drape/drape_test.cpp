@@ -157,10 +157,25 @@ TEST(Placement, KeepsThePatternsOwnPlacementOnlyWhenItLandsOnTheBody) {
   EXPECT_FALSE(moved.notes.empty());
 }
 
+// A seam whose sides differ more than any gather: the front's side (60 cm)
+// against a 3 cm patch. (A hem against a side, 50 against 60 cm, is a gather
+// a garment could have: it drapes, and its verdict says how badly.)
 TEST(Drape, RefusesSeamsThatDoNotMatch) {
   Garment g = make_sample_garment("straight_skirt");
-  g.seams[0].b.span = {0, 1};  // the back's hem against the front's side
-  EXPECT_THROW(drape(g, avatar(), {}), InputError);
+  Piece patch = g.pieces[1];
+  patch.name = "patch";
+  patch.outline = {{0, 0}, {3, 0}, {3, 3}, {0, 3}};
+  patch.edges = {{"e0", {0, 1}}};
+  g.pieces.push_back(patch);
+  g.seams[0].b = {"patch", {0, 1}};
+  try {
+    drape(g, avatar(), {});
+    ADD_FAILURE() << "draped";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(g.seams[0].name), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than any garment gathers (4:1)"), std::string::npos)
+        << e.what();
+  }
 }
 
 // A quick whole run (coarse grid) that the sanitizer builds also run.

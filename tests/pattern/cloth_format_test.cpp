@@ -85,7 +85,11 @@ TEST(ClothFormat, ConversionKeepsParticlesSeamsAndLengths) {
     const PieceMesh direct = discretize_piece(dress.pieces[k], h);
     const PieceMesh via = build_grid_mesh(cloth_piece_nodes(cloth.pieces[k], h), h);
     EXPECT_EQ(via.positions.size(), direct.positions.size());
-    EXPECT_NEAR(mesh_area(via), mesh_area(direct), 1e-6);
+    // A .cloth has its nodes, not its outline: the slivers of three outline
+    // nodes across a concave corner (the waist's notch), which the outline
+    // leaves out, stay (a few cm² of 2,400 or more).
+    EXPECT_NEAR(mesh_area(via), mesh_area(direct), 1e-3 * mesh_area(direct));
+    EXPECT_GE(mesh_area(via), mesh_area(direct) - 1e-6);
   }
   ASSERT_EQ(cloth.sewings.size(), dress.seams.size());
   EXPECT_EQ(cloth.constraints.size(), dress.constraints.size());

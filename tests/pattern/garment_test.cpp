@@ -98,14 +98,14 @@ TEST(SampleGarments, AllValidateWithMatchingSeamsAndDiscretise) {
     const Garment g = make_sample_garment(name);
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(validate_garment(g, std::numeric_limits<double>::infinity()));
-    // Every seam's sides match, but a bodice's side seams: there the front
-    // is longer by its bust length (the dress 4 cm, the T-shirt 3), eased
-    // into the back.
+    // Every seam's sides match, but a bodice's side seams above the waist's
+    // notch: there the front is longer by its bust length (the dress 4 cm,
+    // the T-shirt 3), eased into the back.
     for (const Seam& seam : g.seams) {
       SCOPED_TRACE(seam.name);
       const SeamCheck c = check_seam(g, seam);
       const bool bodice_side = name != "straight_skirt" && name != "aline_skirt" &&
-                               seam.name.find("_side-") != std::string::npos;
+                               seam.name.find("_side_top-") != std::string::npos;
       const double ease = !bodice_side ? 0.0 : name == "sleeveless_dress" ? 4.0 : 3.0;
       EXPECT_NEAR(c.length_a_cm - c.length_b_cm, ease, 0.5);
     }
@@ -124,7 +124,7 @@ TEST(SampleGarments, AllValidateWithMatchingSeamsAndDiscretise) {
   EXPECT_DOUBLE_EQ(2 * hip_width, 96.0 + 4.0);
   const Garment shirt = make_sample_garment("tshirt");
   EXPECT_EQ(shirt.pieces.size(), 4u);
-  EXPECT_EQ(shirt.seams.size(), 10u);
+  EXPECT_EQ(shirt.seams.size(), 12u);
   EXPECT_THROW(make_sample_garment("kimono"), InputError);
 }
 

@@ -196,18 +196,6 @@ TEST(GarmentCode, TheOlderFormatHasOneRelativeQuadraticPoint) {
   EXPECT_EQ(*p.rotation_deg, Vec3(0, 90, 0));
 }
 
-TEST(GarmentCode, PanelNamesGiveTheSide) {
-  for (const char* back : {"back", "skirt_back", "wb_back", "Lback", "Rback", "top_back",
-                           "left_btorso", "right_btorso", "left_sleeve_b", "lbsleeve", "rbsleeve",
-                           "sleeveBck", "bk_panel", "pocketB"}) {
-    EXPECT_EQ(garmentcode_panel_side(back), PieceSide::kBack) << back;
-  }
-  for (const char* front : {"front", "skirt_front", "left_ftorso", "lfsleeve", "rfsleeve",
-                            "left_hood", "right", "wb_front", "bodice", "belt", "Lfront"}) {
-    EXPECT_EQ(garmentcode_panel_side(front), PieceSide::kFront) << front;
-  }
-}
-
 TEST(GarmentCode, SniffsTheFormat) {
   EXPECT_TRUE(looks_like_garmentcode(kSquares));
   Pattern own;

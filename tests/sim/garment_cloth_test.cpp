@@ -43,36 +43,51 @@ TEST(GarmentCloth, TheSampleSkirtSewsIntoOneTube) {
   EXPECT_GT(boundary_edges, 0);
 }
 
+// The name of the edge a seam side runs along.
+std::string edge_name(const Garment& g, const SeamSide& side) {
+  for (const NamedEdge& e : g.find_piece(side.piece)->edges)
+    if (e.span == side.span) return e.name;
+  return "";
+}
+
 TEST(GarmentCloth, SeamPairsJoinTheSidesThatTheSeamNames) {
   const Garment dress = make_sample_garment("sleeveless_dress");
   const ClothModel model = garment_cloth(dress, 2.0, cylinder_placement);
   // Every seam pair joins the front (piece 0) to the back (piece 1). The
-  // side seams pair particles at the same fraction of their lengths (the
-  // front's is 4 cm longer, its bust length, spread along the seam); the
-  // shoulder seams (both pieces' shoulders run from the shoulder point to
-  // the neck, 4 cm higher on the front) pair a front point with the back
-  // point mirrored about the centre lines, x − c_front ↦ c_back − x.
+  // side seams pair particles at the same fraction of their lengths, below
+  // the waist's notch (sides of one length) and above it (the front's 4 cm
+  // of bust length spread along the seam); the shoulder seams (both pieces'
+  // shoulders run from the shoulder point to the neck, 4 cm higher on the
+  // front) pair a front point with the back point mirrored about the centre
+  // lines, x − c_front ↦ c_back − x.
   const double back_centre = 30;                // (hip + 4) / 4 + 5 cm
   const double front_centre = back_centre + 1;  // the front is 2 cm wider
-  // The side seams' tops: the underarm ends of the front's right side and
-  // the back's left side.
-  auto underarm = [](const Piece& piece, const std::string& edge, bool at_end) {
-    for (const NamedEdge& e : piece.edges)
-      if (e.name == edge)
-        return piece.outline[static_cast<std::size_t>(at_end ? e.span.to : e.span.from)].y();
-    ADD_FAILURE() << piece.name << " has no edge " << edge;
-    return 1.0;
+  const auto span_of = [&](const std::string& piece, const std::string& edge) {
+    const Piece& p = *dress.find_piece(piece);
+    for (const NamedEdge& e : p.edges)
+      if (e.name == edge) {
+        return std::pair{p.outline[static_cast<std::size_t>(e.span.from)].y(),
+                         p.outline[static_cast<std::size_t>(e.span.to)].y()};
+      }
+    ADD_FAILURE() << piece << " has no edge " << edge;
+    return std::pair{0.0, 1.0};
   };
-  const double front_side = underarm(dress.pieces[0], "right_side", true);
-  const double back_side = underarm(dress.pieces[1], "left_side", false);
   int side = 0, shoulder = 0;
   for (const SeamPair& p : model.seams) {
     EXPECT_NE(model.piece[p.a], model.piece[p.b]);
     const bool a_front = model.piece[p.a] == 0;
     const Vec2 a = model.uv_cm[a_front ? p.a : p.b], b = model.uv_cm[a_front ? p.b : p.a];
-    if (a.y() < front_side + 1) {
-      EXPECT_NEAR(a.y() / front_side, b.y() / back_side, 0.03)
-          << a.transpose() << " / " << b.transpose();
+    const Seam& seam = dress.seams[static_cast<std::size_t>(p.seam)];
+    if (seam.name.find("shoulder") == std::string::npos) {
+      // The front's right side and the back's left side (or their mirrors)
+      // run up from the hem; share of the way up each.
+      const auto [f0, f1] = span_of(
+          "front", seam.a.piece == "front" ? edge_name(dress, seam.a) : edge_name(dress, seam.b));
+      const auto [b1, b0] = span_of(
+          "back", seam.a.piece == "back" ? edge_name(dress, seam.a) : edge_name(dress, seam.b));
+      const double fa = (a.y() - std::min(f0, f1)) / std::abs(f1 - f0);
+      const double fb = (b.y() - std::min(b0, b1)) / std::abs(b1 - b0);
+      EXPECT_NEAR(fa, fb, 0.03) << seam.name << ": " << a.transpose() << " / " << b.transpose();
       ++side;
     } else {
       EXPECT_NEAR(a.x() - front_centre, back_centre - b.x(), 1.5)
@@ -81,8 +96,17 @@ TEST(GarmentCloth, SeamPairsJoinTheSidesThatTheSeamNames) {
       ++shoulder;
     }
   }
-  EXPECT_GT(side, 60);
-  EXPECT_GE(shoulder, 8);
+  EXPECT_GT(side, 40);
+  // The shoulders' ends pair; where the two sides' particles fall at other
+  // shares, they slide along the other side instead.
+  int shoulder_sliders = 0;
+  for (const SeamSlider& s : model.sliders) {
+    if (dress.seams[static_cast<std::size_t>(s.seam)].name.find("shoulder") != std::string::npos) {
+      ++shoulder_sliders;
+    }
+  }
+  EXPECT_GE(shoulder, 4);
+  EXPECT_GE(shoulder + shoulder_sliders, 8);
 }
 
 }  // namespace

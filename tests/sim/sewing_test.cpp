@@ -7,6 +7,7 @@
 #include <set>
 
 #include "toile/error.hpp"
+#include "toile/sim/garment_cloth.hpp"
 #include "toile/sim/grid_cloth.hpp"
 #include "toile/sim/sewing.hpp"
 
@@ -79,7 +80,7 @@ TEST_P(Sewing, ClosesTheSeamAndMergesIntoOneDisc) {
   EXPECT_NEAR(report.max_gap.front(), 0.1, 1e-12);
   EXPECT_LT(report.max_gap.back(), 1e-3);
   EXPECT_EQ(report.max_gap.size(), static_cast<std::size_t>(report.steps) + 1);
-  EXPECT_LT(max_seam_gap(model.positions, model.seams), 1e-3);
+  EXPECT_LT(max_seam_gap(model.positions, model), 1e-3);
   // The pieces moved to the seam rather than tearing toward it.
   double strain = 0.0;
   for (const Spring& s : model.springs) {
@@ -160,7 +161,9 @@ TEST(SewingSchedule, AlternatesPhasesUntilACap) {
 TEST(Merge, TwoSquaresByHand) {
   // Two one-cell squares (2 × 2 particles) sewn along an edge: 4 + 4 − 2 = 6
   // particles, 4 triangles, and 6 + 6 springs less the seam edge's duplicate
-  // structural spring = 11.
+  // structural spring = 11, and two bending springs across the seam, from
+  // each seam particle's step into the first square to its step into the
+  // second: 0 to 5 and 2 to 7, 20 + 20 cm long, the seam flat at rest.
   ClothModel model = two_rectangles(2, 0.0);
   ASSERT_EQ(model.springs.size(), 12u);
   model.positions[4].x() += 0.01;  // the second square's seam corner 1 cm off
@@ -168,7 +171,14 @@ TEST(Merge, TwoSquaresByHand) {
   const ClothModel& m = merged.model;
   EXPECT_EQ(m.particle_count(), 6);
   EXPECT_EQ(m.triangles.size(), 4u);
-  EXPECT_EQ(m.springs.size(), 11u);
+  EXPECT_EQ(m.springs.size(), 13u);
+  std::set<Edge> across;
+  for (const Spring& s : m.springs) {
+    if (s.kind != SpringKind::kBending || m.piece[s.a] == m.piece[s.b]) continue;
+    across.insert(std::minmax(s.a, s.b));
+    EXPECT_NEAR(s.rest_length, 0.4, 1e-12);
+  }
+  EXPECT_EQ(across, (std::set<Edge>{{0, 4}, {2, 5}}));
   EXPECT_EQ(merged.new_index, (std::vector<int>{0, 1, 2, 3, 1, 4, 3, 5}));
   // The weld of 1 (x = 0.2) and 4 (x = 0.21) sits at their midpoint.
   EXPECT_NEAR(m.positions[1].x(), 0.205, 1e-15);
@@ -207,7 +217,7 @@ TEST(SeamCapture, HoldsNearPairsClosed) {
     settings.seam_stiffness = 1e-4;  // N/m: all but no pull
     ClothSolver solver(with_seam_springs(model), fabric_preset("cotton_shirting"), settings);
     solver.step(kUnloadPhase);
-    const double gap = max_seam_gap(solver.state().positions, model.seams);
+    const double gap = max_seam_gap(solver.state().positions, model);
     if (capture > 0.005) {
       EXPECT_LT(gap, 1e-12);
     } else {
@@ -250,9 +260,101 @@ TEST(SeamCapture, ClosesACornerOfFourPiecesAtOnce) {
   settings.seam_stiffness = 1e-4;  // N/m: all but no pull
   ClothSolver solver(with_seam_springs(model), fabric_preset("cotton_shirting"), settings);
   solver.step(kUnloadPhase);
-  EXPECT_LT(max_seam_gap(solver.state().positions, model.seams), 1e-12);
+  EXPECT_LT(max_seam_gap(solver.state().positions, model), 1e-12);
   EXPECT_LT(solver.state().positions[corner[0]].norm(), 1e-9);  // the four corners' centre
 }
+
+// ---- seams whose sides differ: gathers ----------------------------------
+
+Piece rectangle(const std::string& name, double width, double height) {
+  Piece p;
+  p.name = name;
+  p.outline = {{0, 0}, {width, 0}, {width, height}, {0, height}};
+  p.edges = {{"hem", {0, 1}}, {"right", {1, 2}}, {"top", {2, 3}}, {"left", {3, 0}}};
+  return p;
+}
+
+// A 20 cm wide piece `a` of the given height whose right side is gathered
+// onto the left side of a 20 × 30 cm piece `b`.
+Garment gathered_pair(double a_height) {
+  Garment g;
+  g.name = "gather";
+  g.pieces = {rectangle("a", 20, a_height), rectangle("b", 20, 30)};
+  g.seams = {{"s", {"a", {1, 2}}, {"b", {3, 0}}, false}};
+  return g;
+}
+
+class Gather : public ::testing::TestWithParam<double> {};
+
+// Each particle of either side pairs or slides, at its own share of the
+// seam's length: the surplus is spread evenly, not packed into one spot.
+TEST_P(Gather, TheLongerSideSlidesAtItsShareOfTheSeam) {
+  const double height = GetParam();
+  const Garment g = gathered_pair(height);
+  const ClothModel model = garment_cloth(g, 2.0, cylinder_placement);
+  std::set<int> sewn;  // particles of a's side with a pair or a slider
+  for (const SeamPair& s : model.seams) {
+    sewn.insert(model.piece[s.a] == 0 ? s.a : s.b);
+    const Eigen::Vector2d& ua = model.uv_cm[model.piece[s.a] == 0 ? s.a : s.b];
+    const Eigen::Vector2d& ub = model.uv_cm[model.piece[s.a] == 0 ? s.b : s.a];
+    // a's side runs up at x = 20, b's down at x = 0 (a's start meets b's end).
+    EXPECT_NEAR(ua.y() / height, ub.y() / 30.0, 0.3 * 2.0 / 30.0) << ua.transpose();
+  }
+  for (const SeamSlider& s : model.sliders) {
+    const bool of_a = model.piece[s.particle] == 0;
+    const double own_share = model.uv_cm[s.particle].y() / (of_a ? height : 30.0);
+    const double other_share =
+        ((1.0 - s.t) * model.uv_cm[s.a].y() + s.t * model.uv_cm[s.b].y()) / (of_a ? 30.0 : height);
+    // Within the pairs' own tolerance: a slide keeps its share of the way
+    // between the pairs around it, which may lie up to that far apart.
+    EXPECT_NEAR(own_share, other_share, 0.3 * 2.0 / 30.0);
+    if (of_a) sewn.insert(s.particle);
+    if (!s.pulls) continue;
+    // Pulled while sewing: its target lies on the other side's line between
+    // two of its particles, next to each other there.
+    EXPECT_NE(model.piece[s.a], model.piece[s.particle]);
+    EXPECT_EQ(model.piece[s.a], model.piece[s.b]);
+  }
+  // Every particle of a's side (x = 20) is sewn.
+  int side = 0;
+  for (int i = 0; i < model.particle_count(); ++i) {
+    if (model.piece[i] == 0 && std::abs(model.uv_cm[i].x() - 20.0) < 1e-9) {
+      ++side;
+      EXPECT_TRUE(sewn.count(i)) << model.uv_cm[i].transpose();
+    }
+  }
+  EXPECT_EQ(side, static_cast<int>(std::lround(height / 2.0)) + 1);
+}
+
+// Merged, every particle of both sides is a corner of both pieces'
+// triangles: the seam is closed in the mesh. Its boundary is the rest of
+// the two outlines (hems, tops, outer sides) at one edge per 2 cm.
+TEST_P(Gather, MergingZipsTheSeamShut) {
+  const double height = GetParam();
+  const Garment g = gathered_pair(height);
+  const MergedCloth merged = merge_sewn_pieces(garment_cloth(g, 2.0, cylinder_placement));
+  const ClothModel& m = merged.model;
+  EXPECT_NO_THROW(validate_cloth_model(m));
+  EXPECT_TRUE(m.sliders.empty());
+  int boundary = 0, over = 0;
+  for (const auto& [edge, n] : triangle_edges(m)) {
+    boundary += n == 1;
+    over += n > 2;
+  }
+  EXPECT_EQ(over, 0);
+  EXPECT_EQ(boundary, static_cast<int>(std::lround((20 + 20 + height + 20 + 20 + 30) / 2.0)));
+  EXPECT_EQ(components(m), 1);
+  // The zipped particles' triangles keep the pieces' rest areas.
+  double area = 0.0;
+  for (const Triangle& t : m.triangles) area += rest_area(t);
+  EXPECT_NEAR(area, 1e-4 * (20 * height + 20 * 30), 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Ratios, Gather, ::testing::Values(30.0, 31.0, 40.0, 60.0, 120.0),
+                         [](const auto& ratio) {
+                           return "a_" + std::to_string(static_cast<int>(ratio.param)) +
+                                  "_cm_on_30";
+                         });
 
 }  // namespace
 }  // namespace toile

@@ -59,16 +59,48 @@ void add_constraint_points(ClothModel& model, const Garment& garment, const Drap
   }
 }
 
-void measure_strain(const ClothModel& cloth, DrapeReport& report) {
+// Over the structural springs, but those along a gathered seam's line (both
+// ends sewn on it), which the gather compresses by design: a real gather
+// folds there in pleats far finer than the grid.
+void measure_strain(const ClothModel& cloth, const std::vector<char>& on_gathered_seam,
+                    DrapeReport& report) {
   std::vector<double> strains;
+  const auto gathered = [&](int p) {
+    return static_cast<std::size_t>(p) < on_gathered_seam.size() &&
+           on_gathered_seam[static_cast<std::size_t>(p)];
+  };
   for (const Spring& s : cloth.springs) {
-    if (s.kind == SpringKind::kStructural) strains.push_back(std::abs(spring_strain(cloth, s)));
+    if (s.kind != SpringKind::kStructural || (gathered(s.a) && gathered(s.b))) continue;
+    strains.push_back(std::abs(spring_strain(cloth, s)));
   }
   if (strains.empty()) return;
   report.strain_max = *std::max_element(strains.begin(), strains.end());
   const auto p99 = strains.begin() + static_cast<std::ptrdiff_t>(0.99 * (strains.size() - 1));
   std::nth_element(strains.begin(), p99, strains.end());
   report.strain_p99 = *p99;
+}
+
+// The particles sewn on a gathered seam (a pair's or a slider's), per
+// particle of `model`.
+std::vector<char> gathered_seam_particles(const ClothModel& model, const Garment& garment) {
+  std::vector<char> gathered_seam(garment.seams.size(), 0);
+  for (std::size_t k = 0; k < garment.seams.size(); ++k) {
+    gathered_seam[k] = check_seam(garment, garment.seams[k]).gathered() ? 1 : 0;
+  }
+  const auto is_gathered = [&](int seam) {
+    return seam >= 0 && static_cast<std::size_t>(seam) < gathered_seam.size() &&
+           gathered_seam[static_cast<std::size_t>(seam)];
+  };
+  std::vector<char> on(static_cast<std::size_t>(model.particle_count()), 0);
+  for (const SeamPair& s : model.seams) {
+    if (is_gathered(s.seam))
+      on[static_cast<std::size_t>(s.a)] = on[static_cast<std::size_t>(s.b)] = 1;
+  }
+  for (const SeamSlider& s : model.sliders) {
+    if (!is_gathered(s.seam)) continue;
+    for (const int p : {s.particle, s.a, s.b}) on[static_cast<std::size_t>(p)] = 1;
+  }
+  return on;
 }
 
 void measure_penetration(const ClothModel& cloth, const BodyCollider& collider,
@@ -135,20 +167,23 @@ FabricsByPiece piece_fabrics(const Garment& garment, const DrapeSettings& settin
 ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
                          const BodyCollider& collider, const DrapeSettings& settings,
                          DrapeReport& report) {
-  // Seam sides may differ by a gather or ease (GarmentCode's waistbands
-  // gather a few cm; pair_seam spreads the difference), not by a wrong edge:
-  // up to 1 cm, or 10% of the longer side.
+  // Seam sides may differ: a gather or ease sews the longer along the
+  // shorter (its particles slide along the shorter side by their share of
+  // its length), up to kMaxGatherRatio; beyond that the seam joins the wrong
+  // edges.
   validate_garment(garment, std::numeric_limits<double>::infinity());
   for (const Seam& seam : garment.seams) {
     const SeamCheck c = check_seam(garment, seam);
-    const double allowed = std::max(1.0, 0.1 * std::max(c.length_a_cm, c.length_b_cm));
-    if (c.mismatch_cm() > allowed) {
+    if (c.gather_ratio() > kMaxGatherRatio) {
       char line[200];
       std::snprintf(line, sizeof line,
-                    "its sides differ in length by %.1f cm (%.1f vs %.1f), more than a gather "
-                    "(%.1f cm)",
-                    c.mismatch_cm(), c.length_a_cm, c.length_b_cm, allowed);
+                    "its sides are %.1f and %.1f cm long, a gather of %.1f:1, more than any "
+                    "garment gathers (%.0f:1): are these the right edges?",
+                    c.length_a_cm, c.length_b_cm, c.gather_ratio(), kMaxGatherRatio);
       throw InputError("garment '" + garment.name + "', seam '" + seam.name + "': " + line);
+    }
+    if (c.gathered()) {
+      report.gathered_seams.push_back({seam.name, c.length_a_cm, c.length_b_cm, c.gather_ratio()});
     }
   }
   BodyPlacement placement = place_on_body(garment, body, collider, settings.placement);
@@ -156,6 +191,7 @@ ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
   report.notes.insert(report.notes.end(), placement.notes.begin(), placement.notes.end());
   report.notes.insert(report.notes.end(), body.warnings.begin(), body.warnings.end());
   ClothModel model = garment_cloth(garment, settings.grid_cm, placement.place);
+  report.piece_parts = assign_body_parts(garment, placement.place, body_skeleton(body.landmarks));
   add_constraint_points(
       model, garment, body,
       0.5 * piece_fabrics(garment, settings).thickest() + settings.collider.skin_offset);
@@ -168,6 +204,7 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   DrapeReport& report = result.report;
   const BodyCollider collider(body.mesh, settings.collider);
   ClothModel model = prepare_cloth(garment, body, collider, settings, report);
+  std::vector<char> on_gathered_seam = gathered_seam_particles(model, garment);
   const auto finish = [&](ClothModel cloth) {
     result.cloth = std::move(cloth);
     report.particles = result.cloth.particle_count();
@@ -176,13 +213,13 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
     const CollisionCounters counters = collider.counters();
     report.collision_tests = counters.triangle_tests;
     report.collision_queries = counters.particle_queries;
-    measure_strain(result.cloth, report);
+    measure_strain(result.cloth, on_gathered_seam, report);
     measure_penetration(result.cloth, collider, report);
     report.seconds_total = seconds_since(start);
     return std::move(result);
   };
   if (settings.stop_after == DrapeStage::kArranged) {
-    report.seam_gap_max_mm = 1e3 * max_seam_gap(model.positions, model.seams);
+    report.seam_gap_max_mm = 1e3 * max_seam_gap(model.positions, model);
     return finish(std::move(model));
   }
 
@@ -230,6 +267,13 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   // Merging, then draping until at rest.
   const Clock::time_point settle_start = Clock::now();
   MergedCloth merged = merge_sewn_pieces(model);
+  {
+    std::vector<char> merged_on(static_cast<std::size_t>(merged.model.particle_count()), 0);
+    for (std::size_t p = 0; p < on_gathered_seam.size(); ++p) {
+      if (on_gathered_seam[p]) merged_on[static_cast<std::size_t>(merged.new_index[p])] = 1;
+    }
+    on_gathered_seam = std::move(merged_on);
+  }
   SolverSettings settle_settings = stepping;
   settle_settings.drag = settings.settle_drag;
   settle_settings.substeps = std::max(stepping.substeps, settings.settle_substeps);
@@ -251,7 +295,15 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   }
   merged.model.positions = solver.state().positions;
   report.seconds_settle = seconds_since(settle_start);
-  return finish(std::move(merged.model));
+  report.quality =
+      measure_drape_quality(garment, merged.model, settings.grid_cm, body, report.piece_parts);
+  DrapeResult done = finish(std::move(merged.model));
+  const DrapeReport& r = done.report;
+  done.report.verdict =
+      judge_drape({r.sewn, r.at_rest, r.cancelled, r.seam_gap_max_mm, r.penetrating_particles,
+                   r.strain_max, r.strain_p99, r.settle_steps},
+                  r.quality);
+  return done;
 }
 
 }  // namespace toile

@@ -9,12 +9,14 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "toile/collide/body_collider.hpp"
 #include "toile/drape/body.hpp"
+#include "toile/drape/drape_quality.hpp"
 #include "toile/drape/placement.hpp"
 #include "toile/pattern/garment.hpp"
 #include "toile/sim/cloth_model.hpp"
@@ -88,6 +90,14 @@ struct DrapeSettings {
   std::function<bool()> cancelled;
 };
 
+/// A seam whose sides differ: the longer is gathered (or eased) onto the
+/// shorter.
+struct GatheredSeam {
+  std::string name;
+  double length_a_cm = 0.0, length_b_cm = 0.0;
+  double ratio = 1.0;  ///< longer over shorter
+};
+
 struct DrapeReport {
   int particles = 0;  ///< of the merged cloth
   int springs = 0;
@@ -105,7 +115,14 @@ struct DrapeReport {
   std::int64_t collision_tests = 0;           ///< point–triangle tests, both phases
   std::int64_t collision_queries = 0;         ///< particle queries of the octree
   bool used_pattern_placement = false;
+  std::vector<BodyPart> piece_parts;  ///< each piece's body part, in the garment's order
+  std::vector<GatheredSeam> gathered_seams;
   std::vector<std::string> notes;  ///< placement notes and warnings
+  /// Measured on the draped cloth (not when the run stopped earlier).
+  DrapeQuality quality;
+  /// The verdict on the draped cloth; none when the run stopped after
+  /// arranging or sewing.
+  std::optional<DrapeVerdict> verdict;
 };
 
 struct DrapeResult {
@@ -125,10 +142,10 @@ ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
                          DrapeReport& report);
 
 /// Drapes `garment` on `body`. Throws InputError for a garment whose seams
-/// do not match (sides differing by more than 1 cm or 10% of the longer: a
-/// gather is fine, a wrong edge is not), pieces that cannot be placed, or
-/// settings the solver refuses; sewing that does not close and a cloth that
-/// does not come to rest are not errors: the report says so.
+/// do not match (one side over kMaxGatherRatio times the other: a gather is
+/// fine, a wrong edge is not), pieces that cannot be placed, or settings the
+/// solver refuses; sewing that does not close and a cloth that does not
+/// come to rest are not errors: the report's verdict says so.
 DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSettings& settings);
 
 }  // namespace toile

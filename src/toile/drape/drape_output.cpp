@@ -98,8 +98,51 @@ void write_drape_obj(const std::filesystem::path& file, const DrapeBody& body,
   write_obj(file, meshes);
 }
 
+namespace {
+
+nlohmann::json quality_json(const DrapeQuality& q) {
+  nlohmann::json limbs = nlohmann::json::array();
+  for (const LimbCoverage& l : q.limbs) {
+    limbs.push_back({{"part", body_part_name(l.part)},
+                     {"pieces", l.pieces},
+                     {"coverage", l.coverage},
+                     {"slices", l.slices}});
+  }
+  return {{"holes", q.holes()},
+          {"boundary_loops", q.boundary_loops},
+          {"pattern_openings", q.pattern_openings},
+          {"uncovered_patches", q.uncovered_patches},
+          {"uncovered_area_cm2", q.uncovered_area_cm2},
+          {"free_edge_cm", q.free_edge_cm},
+          {"pattern_free_edge_cm", q.pattern_free_edge_cm},
+          {"non_manifold_edges", q.non_manifold_edges},
+          {"degenerate_triangles", q.degenerate_triangles},
+          {"folded_edges", q.folded_edges},
+          {"seam_gap_after_merge_mm", q.seam_gap_after_merge_mm},
+          {"widest_seam_after_merge", q.widest_seam_after_merge},
+          {"particles_below_floor", q.particles_below_floor},
+          {"limbs", limbs}};
+}
+
+}  // namespace
+
+std::string_view verdict_name(const DrapeReport& r) {
+  return !r.verdict ? "unchecked" : r.verdict->ok ? "ok" : "failed";
+}
+
 nlohmann::json drape_report_json(const DrapeReport& r) {
-  return {{"particles", r.particles},
+  nlohmann::json parts = nlohmann::json::array();
+  for (const BodyPart p : r.piece_parts) parts.push_back(body_part_name(p));
+  nlohmann::json gathered = nlohmann::json::array();
+  for (const GatheredSeam& g : r.gathered_seams) {
+    gathered.push_back({{"name", g.name},
+                        {"length_a_cm", g.length_a_cm},
+                        {"length_b_cm", g.length_b_cm},
+                        {"ratio", g.ratio}});
+  }
+  return {{"verdict", verdict_name(r)},
+          {"verdict_reasons", r.verdict ? r.verdict->reasons : std::vector<std::string>{}},
+          {"particles", r.particles},
           {"springs", r.springs},
           {"body_triangles", r.body_triangles},
           {"seconds_total", r.seconds_total},
@@ -120,6 +163,9 @@ nlohmann::json drape_report_json(const DrapeReport& r) {
           {"collision_tests", r.collision_tests},
           {"collision_queries", r.collision_queries},
           {"used_pattern_placement", r.used_pattern_placement},
+          {"piece_parts", parts},
+          {"gathered_seams", gathered},
+          {"quality", r.quality.measured ? quality_json(r.quality) : nlohmann::json(nullptr)},
           {"notes", r.notes}};
 }
 

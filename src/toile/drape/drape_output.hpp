@@ -43,4 +43,7 @@ void write_drape_obj(const std::filesystem::path& file, const DrapeBody& body,
 /// The report as JSON (docs/formats/drape-report.md).
 nlohmann::json drape_report_json(const DrapeReport& report);
 
+/// "ok", "failed", or "unchecked" (the run stopped before draping).
+std::string_view verdict_name(const DrapeReport& report);
+
 }  // namespace toile

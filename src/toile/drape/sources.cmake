@@ -2,8 +2,10 @@
 # its outputs.
 add_library(toile_drape
   drape/body.cpp
+  drape/body_parts.cpp
   drape/drape.cpp
   drape/drape_output.cpp
+  drape/drape_quality.cpp
   drape/fit_map.cpp
   drape/placement.cpp
 )

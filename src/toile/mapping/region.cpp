@@ -7,29 +7,16 @@
 #include <opencv2/imgproc.hpp>
 
 #include "toile/fast_math.hpp"
+#include "toile/geometry/polygon.hpp"
 
 namespace toile {
 
 bool point_in_polygon(const Polygon& polygon, cv::Point2f p) {
-  bool inside = false;
-  const std::size_t n = polygon.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const cv::Point2f a = polygon[i], b = polygon[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) {
-      inside = !inside;
-    }
-  }
-  return inside;
+  return geometry::polygon_contains(polygon, p);
 }
 
 double polygon_area(const Polygon& polygon) {
-  double twice = 0;
-  const std::size_t n = polygon.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    twice += static_cast<double>(polygon[j].x) * polygon[i].y -
-             static_cast<double>(polygon[i].x) * polygon[j].y;
-  }
-  return 0.5 * twice;
+  return geometry::polygon_signed_area(polygon);
 }
 
 cv::Rect2f polygon_bounds(const Polygon& polygon) {

@@ -1,6 +1,7 @@
 #include "toile/pattern/discretize.hpp"
 
 #include "toile/error.hpp"
+#include "toile/geometry/polygon.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,32 +12,10 @@
 namespace toile {
 namespace {
 
-bool inside_outline(const std::vector<Vec2>& poly, const Vec2& p) {
-  bool inside = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Vec2& a = poly[i];
-    const Vec2& b = poly[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
-double distance_to_outline(const std::vector<Vec2>& poly, const Vec2& p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Vec2 d = poly[i] - poly[j];
-    const double t = std::clamp((p - poly[j]).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
-    best = std::min(best, (poly[j] + t * d - p).norm());
-  }
-  return best;
-}
-
 // Inside the outline, or outside it by no more than `slack`.
 bool within(const std::vector<Vec2>* outline, const Vec2& p, double slack) {
-  return !outline || inside_outline(*outline, p) || distance_to_outline(*outline, p) <= slack;
+  return !outline || geometry::polygon_contains(*outline, p) ||
+         geometry::polygon_outline_distance(*outline, p) <= slack;
 }
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
@@ -84,7 +63,7 @@ GridNodes discretize_nodes(const Piece& piece, double h) {
     for (int i = static_cast<int>(std::floor(x0 / h)); i <= static_cast<int>(std::ceil(x1 / h));
          ++i) {
       const Vec2 g(i * h, j * h);
-      if (inside_outline(poly, g)) nodes[{i, j}] = GridNode{g, 0.0, -1.0, false};
+      if (geometry::polygon_contains(poly, g)) nodes[{i, j}] = GridNode{g, 0.0, -1.0, false};
     }
 
   // The outline's crossings with grid lines, and its vertices, each with its
@@ -92,7 +71,7 @@ GridNodes discretize_nodes(const Piece& piece, double h) {
   struct Candidate {
     Vec2 position;
     double param;
-    bool corner;
+    int rank;  // 2: the end of a named edge; 1: another corner; 0: a crossing
   };
   std::map<std::pair<int, int>, std::vector<Candidate>> associated;
   auto associate = [&](const Candidate& c) {
@@ -119,8 +98,10 @@ GridNodes discretize_nodes(const Piece& piece, double h) {
     const bool turns = (p - before).normalized().dot((q - p).normalized()) <
                        std::cos(10.0 * std::numbers::pi / 180.0);
     const bool long_sides = (p - before).norm() >= 0.5 * h && length >= 0.5 * h;
-    if (edge_ends.empty() || edge_ends.count(static_cast<int>(k)) || (turns && long_sides)) {
-      associate({p, s[k], true});
+    if (edge_ends.empty() || edge_ends.count(static_cast<int>(k))) {
+      associate({p, s[k], 2});
+    } else if (turns && long_sides) {
+      associate({p, s[k], 1});
     }
     for (int axis = 0; axis < 2; ++axis) {
       const double a = p[axis], b = q[axis];
@@ -128,22 +109,23 @@ GridNodes discretize_nodes(const Piece& piece, double h) {
       for (int line = static_cast<int>(std::floor(std::min(a, b) / h));
            line <= static_cast<int>(std::ceil(std::max(a, b) / h)); ++line) {
         const double t = (line * h - a) / (b - a);
-        if (t > 0.0 && t < 1.0) associate({p + t * (q - p), s[k] + t * length, false});
+        if (t > 0.0 && t < 1.0) associate({p + t * (q - p), s[k] + t * length, 0});
       }
     }
   }
-  // Each associated grid point is replaced by the nearest of its crossings
-  // (a vertex, when it has one), which then represents them all.
+  // Each associated grid point is replaced by the nearest of its
+  // candidates of the highest rank (a seam's end before another corner, a
+  // corner before a crossing), which then represents them all.
   for (const auto& [key, candidates] : associated) {
     const Vec2 g(key.first * h, key.second * h);
-    const bool has_corner = std::any_of(candidates.begin(), candidates.end(),
-                                        [](const Candidate& c) { return c.corner; });
+    int rank = 0;
+    for (const Candidate& c : candidates) rank = std::max(rank, c.rank);
     const Candidate* best = nullptr;
     for (const Candidate& c : candidates) {
-      if (has_corner && !c.corner) continue;
+      if (c.rank < rank) continue;
       if (!best || (c.position - g).squaredNorm() < (best->position - g).squaredNorm()) best = &c;
     }
-    nodes[key] = GridNode{best->position, 0.0, best->param, best->corner};
+    nodes[key] = GridNode{best->position, 0.0, best->param, rank > 0};
   }
   return nodes;
 }
@@ -169,10 +151,17 @@ PieceMesh build_grid_mesh(const GridNodes& nodes, double h, const std::vector<Ve
 
   // Triangles from the grid cells, boundary cells included.
   std::vector<std::array<int, 3>> triangles;
+  const auto on_outline = [&](int k) {
+    return all[static_cast<std::size_t>(k)].second->outline_param >= 0.0;
+  };
   auto add_triangle = [&](int a, int b, int c) {
     const double area2 = cross(pos(a), pos(b), pos(c));
     if (area2 <= 0.01 * h * h) return;  // degenerate or turned over
-    if (!within(outline, (pos(a) + pos(b) + pos(c)) / 3.0, slack)) return;
+    // A triangle of three outline nodes lies along the outline: outside it
+    // (across a concave corner), it would leave that corner's node inside
+    // the mesh instead of on its boundary, where its seam sews.
+    const double allowed = on_outline(a) && on_outline(b) && on_outline(c) ? 0.0 : slack;
+    if (!within(outline, (pos(a) + pos(b) + pos(c)) / 3.0, allowed)) return;
     triangles.push_back({a, b, c});
   };
   std::set<std::pair<int, int>> cells;
@@ -302,23 +291,39 @@ std::vector<int> span_particles(const PieceMesh& mesh, const Piece& piece, Outli
   return out;
 }
 
+namespace {
+
+// Each particle's share (0–1) of its side's length along the side.
+std::vector<double> side_shares(const PieceMesh& mesh, const std::vector<int>& side) {
+  std::vector<double> u(side.size(), 0.0);
+  for (std::size_t k = 1; k < side.size(); ++k) {
+    u[k] = u[k - 1] + (mesh.positions[static_cast<std::size_t>(side[k])] -
+                       mesh.positions[static_cast<std::size_t>(side[k - 1])])
+                          .norm();
+  }
+  for (double& v : u) v /= std::max(u.back(), 1e-12);
+  return u;
+}
+
+// The median distance between consecutive shares.
+double median_step(const std::vector<double>& u) {
+  if (u.size() < 2) return 1.0;
+  std::vector<double> steps;
+  for (std::size_t k = 1; k < u.size(); ++k) steps.push_back(u[k] - u[k - 1]);
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
+                   steps.end());
+  return steps[steps.size() / 2];
+}
+
+}  // namespace
+
 std::vector<std::pair<int, int>> pair_seam(const PieceMesh& mesh_a, const std::vector<int>& side_a,
                                            const PieceMesh& mesh_b, const std::vector<int>& side_b,
                                            bool same_direction) {
-  auto normalised = [](const PieceMesh& m, const std::vector<int>& side) {
-    std::vector<double> u(side.size(), 0.0);
-    for (std::size_t k = 1; k < side.size(); ++k) {
-      u[k] = u[k - 1] + (m.positions[static_cast<std::size_t>(side[k])] -
-                         m.positions[static_cast<std::size_t>(side[k - 1])])
-                            .norm();
-    }
-    for (double& v : u) v /= std::max(u.back(), 1e-12);
-    return u;
-  };
   if (side_a.empty() || side_b.empty()) return {};
   std::vector<int> b = side_b;
   if (!same_direction) std::reverse(b.begin(), b.end());  // a's start meets b's end
-  const std::vector<double> ua = normalised(mesh_a, side_a), ub = normalised(mesh_b, b);
+  const std::vector<double> ua = side_shares(mesh_a, side_a), ub = side_shares(mesh_b, b);
   // Each particle's nearest partner by normalised arc length; a pair is kept
   // only when the choice is mutual, so no particle is sewn to two (which a
   // zero-length seam spring could never close against the cloth between them).
@@ -333,11 +338,75 @@ std::vector<std::pair<int, int>> pair_seam(const PieceMesh& mesh_a, const std::v
     return out;
   };
   const std::vector<std::size_t> a_to_b = nearest(ua, ub), b_to_a = nearest(ub, ua);
+  // And only when they lie at nearly the same share of the seam: where the
+  // sides' lengths differ (a gather, ease), index-by-index neighbours drift
+  // apart, and a pair there would pack the whole difference into one spot;
+  // those particles slide instead (slide_unpaired). Both ends always pair.
+  const double tolerance = 0.3 * std::min(median_step(ua), median_step(ub));
   std::vector<std::pair<int, int>> pairs;
   for (std::size_t k = 0; k < ua.size(); ++k) {
-    if (b_to_a[a_to_b[k]] == k) pairs.emplace_back(side_a[k], b[a_to_b[k]]);
+    const std::size_t m = a_to_b[k];
+    const bool end = (k == 0 && m == 0) || (k + 1 == ua.size() && m + 1 == ub.size());
+    if (b_to_a[m] == k && (end || std::abs(ua[k] - ub[m]) <= tolerance)) {
+      pairs.emplace_back(side_a[k], b[m]);
+    }
   }
   return pairs;
+}
+
+std::vector<SeamSlide> slide_unpaired(const PieceMesh& mesh_a, const std::vector<int>& side_a,
+                                      const PieceMesh& mesh_b, const std::vector<int>& side_b,
+                                      bool same_direction,
+                                      const std::vector<std::pair<int, int>>& pairs) {
+  if (side_a.size() < 2 || side_b.size() < 2 || pairs.empty()) return {};
+  std::vector<int> b = side_b;
+  if (!same_direction) std::reverse(b.begin(), b.end());
+  const std::vector<double> ua = side_shares(mesh_a, side_a), ub = side_shares(mesh_b, b);
+  // The pairs as (index along a, index along b), in order along the seam.
+  std::vector<std::pair<std::size_t, std::size_t>> anchors;
+  for (const auto& [pa, pb] : pairs) {
+    anchors.emplace_back(
+        static_cast<std::size_t>(std::find(side_a.begin(), side_a.end(), pa) - side_a.begin()),
+        static_cast<std::size_t>(std::find(b.begin(), b.end(), pb) - b.begin()));
+  }
+  std::sort(anchors.begin(), anchors.end());
+  // The ends always pair; a seam that pairs elsewhere only is anchored at its ends too.
+  if (anchors.front() != std::pair<std::size_t, std::size_t>{0, 0})
+    anchors.insert(anchors.begin(), {0, 0});
+  if (anchors.back() != std::pair{side_a.size() - 1, b.size() - 1})
+    anchors.emplace_back(side_a.size() - 1, b.size() - 1);
+  std::vector<SeamSlide> slides;
+  // Between two consecutive pairs, the side with more particles between
+  // them slides onto the other (whose particles are then the seam's line;
+  // sliding both ways would tie each side to the other and never settle):
+  // each keeps its share of the way between the pairs, placed at the same
+  // share of the way between the other side's two.
+  for (std::size_t i = 0; i + 1 < anchors.size(); ++i) {
+    const auto [a0, b0] = anchors[i];
+    const auto [a1, b1] = anchors[i + 1];
+    const bool a_pulls = a1 - a0 >= b1 - b0;
+    for (const bool of_a : {true, false}) {
+      const std::vector<int>& own = of_a ? side_a : b;
+      const std::vector<int>& other = of_a ? b : side_a;
+      const std::vector<double>& u_own = of_a ? ua : ub;
+      const std::vector<double>& u_other = of_a ? ub : ua;
+      const std::size_t lo_own = of_a ? a0 : b0, hi_own = of_a ? a1 : b1;
+      const std::size_t lo_other = of_a ? b0 : a0, hi_other = of_a ? b1 : a1;
+      for (std::size_t k = lo_own + 1; k < hi_own; ++k) {
+        const double span = u_own[hi_own] - u_own[lo_own];
+        const double share = span > 0 ? (u_own[k] - u_own[lo_own]) / span : 0.0;
+        const double target = u_other[lo_other] + share * (u_other[hi_other] - u_other[lo_other]);
+        std::size_t m = lo_other;
+        while (m + 1 < hi_other && u_other[m + 1] <= target) ++m;
+        const std::size_t n = std::min(m + 1, hi_other);
+        const double length = u_other[n] - u_other[m];
+        slides.push_back({of_a, own[k], other[m], other[n],
+                          length > 0 ? std::clamp((target - u_other[m]) / length, 0.0, 1.0) : 0.0,
+                          of_a == a_pulls});
+      }
+    }
+  }
+  return slides;
 }
 
 double mesh_area(const PieceMesh& mesh) {

@@ -58,8 +58,8 @@ inline constexpr double kMaxGridPoints = 4e6;
 /// the ends of its named edges, where seams start and stop, and vertices
 /// where it turns by more than 10° between segments of at least half a grid
 /// spacing (every vertex, for a piece without named edges) — compete with
-/// the crossings and win, so they stay particles; the many vertices of
-/// flattened curves do not.
+/// the crossings and win, so they stay particles, a named edge's end over
+/// another corner; the many vertices of flattened curves do not.
 /// Throws InputError when the piece's bounds cover more than kMaxGridPoints.
 GridNodes discretize_nodes(const Piece& piece, double grid_cm);
 
@@ -82,13 +82,42 @@ PieceMesh discretize_piece(const Piece& piece, double grid_cm);
 /// mesh has particles there.
 std::vector<int> span_particles(const PieceMesh& mesh, const Piece& piece, OutlineSpan span);
 
-/// Pairs the particles of two sewn sides by normalised arc length, in the
-/// seam's direction: a particle and its nearest partner on the other side
-/// are paired when each is the other's nearest, so no particle is sewn to
-/// two. Both ends always pair. Returns (particle of a, particle of b).
+/// Pairs the particles of two sewn sides by normalised arc length (each
+/// particle's share of its side's length), in the seam's direction: a
+/// particle and its nearest partner on the other side are paired when each
+/// is the other's nearest, so no particle is sewn to two, and their shares
+/// differ by under 0.3 of the sides' typical particle spacing, so a longer
+/// side's surplus is spread along the seam rather than packed into one spot.
+/// Both ends always pair. Returns (particle of a, particle of b).
 std::vector<std::pair<int, int>> pair_seam(const PieceMesh& mesh_a, const std::vector<int>& side_a,
                                            const PieceMesh& mesh_b, const std::vector<int>& side_b,
                                            bool same_direction);
+
+/// A particle of one side of a seam that pairs with none of the other's —
+/// its side is longer (a gather, or ease), or crosses more grid lines — sewn
+/// instead to its place on the other side: the point at t (0–1) between that
+/// side's consecutive particles `from` and `to`. Its place keeps its share
+/// of the seam's length between the pairs on either side of it, so the
+/// gathered side spreads evenly along the shorter one.
+struct SeamSlide {
+  bool on_side_a = false;  ///< the particle is of side a (and slides along b)
+  int particle = 0;
+  int from = 0, to = 0;
+  double t = 0.0;
+  /// Whether sewing pulls it there: between two consecutive pairs, the side
+  /// with more particles slides along the other, whose particles are then
+  /// the seam's line (sliding both ways would tie each side to the other);
+  /// the other side's slides only say where its particles lie along the
+  /// first, so that merging can join both sides at every particle.
+  bool pulls = true;
+};
+
+/// The slides of every particle that `pairs` (from pair_seam of the same
+/// sides) leaves out, on both sides.
+std::vector<SeamSlide> slide_unpaired(const PieceMesh& mesh_a, const std::vector<int>& side_a,
+                                      const PieceMesh& mesh_b, const std::vector<int>& side_b,
+                                      bool same_direction,
+                                      const std::vector<std::pair<int, int>>& pairs);
 
 /// Total area of the mesh's triangles (cm²).
 double mesh_area(const PieceMesh& mesh);

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "toile/error.hpp"
+#include "toile/geometry/polygon.hpp"
 
 namespace toile {
 
@@ -59,11 +60,7 @@ double span_length(const Piece& piece, OutlineSpan span) {
 }
 
 double outline_area(const std::vector<Vec2>& outline) {
-  double twice = 0;
-  for (std::size_t i = 0, j = outline.size() - 1; i < outline.size(); j = i++) {
-    twice += outline[j].x() * outline[i].y() - outline[i].x() * outline[j].y();
-  }
-  return 0.5 * twice;
+  return geometry::polygon_signed_area(outline);
 }
 
 SeamCheck check_seam(const Garment& garment, const Seam& seam) {

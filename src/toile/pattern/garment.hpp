@@ -3,7 +3,10 @@
 // in centimetres, named edges, seams between edge spans, constraint points
 // bound to body landmarks, and where each piece starts around the body.
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -120,10 +123,24 @@ double span_length(const Piece& piece, OutlineSpan span);
 /// Signed area of an outline (cm², positive counter-clockwise).
 double outline_area(const std::vector<Vec2>& outline);
 
+/// A gather sews a longer edge onto a shorter one; no garment gathers more
+/// than this (longer over shorter): a seam beyond it joins the wrong edges.
+inline constexpr double kMaxGatherRatio = 4.0;
+/// Sides differing by more than this ratio are a gather (or ease), not a
+/// seam of equal sides that the discretisation makes a little unequal.
+inline constexpr double kGatherThreshold = 1.05;
+
 /// A seam's two span lengths and their difference.
 struct SeamCheck {
   double length_a_cm, length_b_cm;
   double mismatch_cm() const { return std::abs(length_a_cm - length_b_cm); }
+  /// The longer side over the shorter (infinite when one side has no length).
+  double gather_ratio() const {
+    const double shorter = std::min(length_a_cm, length_b_cm);
+    return shorter > 0 ? std::max(length_a_cm, length_b_cm) / shorter
+                       : std::numeric_limits<double>::infinity();
+  }
+  bool gathered() const { return gather_ratio() > kGatherThreshold; }
 };
 SeamCheck check_seam(const Garment& garment, const Seam& seam);
 

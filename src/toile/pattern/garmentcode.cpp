@@ -11,6 +11,7 @@
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
 #include "toile/pattern/json_reader.hpp"
+#include "toile/pattern/piece_role.hpp"
 
 namespace toile {
 namespace {
@@ -102,7 +103,7 @@ ImportedPanel read_panel(const JsonValue& v, const std::string& panel_name, cons
   ImportedPanel out;
   Piece& piece = out.piece;
   piece.name = panel_name;
-  piece.side = garmentcode_panel_side(panel_name);
+  piece.side = piece_role(panel_name).side;
 
   const JsonValue vs = v.get("vertices", "the panel's corners, an array of [x, y]");
   vs.expect(vs.j().is_array() && vs.j().size() >= 2, "an array of at least two [x, y]");
@@ -199,39 +200,6 @@ std::string name_from_path(const std::string& name) {
 }
 
 }  // namespace
-
-PieceSide garmentcode_panel_side(std::string_view panel_name) {
-  // Split into lowercase words at non-alphanumerics and lower-to-upper changes.
-  std::vector<std::string> words(1);
-  char prev = ' ';
-  for (const char c : panel_name) {
-    const auto uc = static_cast<unsigned char>(c);
-    if (!std::isalnum(uc)) {
-      words.emplace_back();
-    } else {
-      if (std::isupper(uc) && std::islower(static_cast<unsigned char>(prev))) words.emplace_back();
-      words.back() += static_cast<char>(std::tolower(uc));
-    }
-    prev = c;
-  }
-  const auto is_back = [](std::string_view w) {
-    if (w == "b" || w == "bk" || w == "bck" || w.find("back") != std::string_view::npos)
-      return true;
-    // "btorso", "lbsleeve", "rbsleeve": an optional l/r, then b, then a part.
-    if (w.starts_with('l') || w.starts_with('r')) w.remove_prefix(1);
-    if (!w.starts_with('b')) return false;
-    w.remove_prefix(1);
-    for (const std::string_view part : {"torso", "sleeve", "skirt", "bodice", "panel", "hood",
-                                        "yoke", "leg", "collar", "cuff", "pocket"}) {
-      if (w == part) return true;
-    }
-    return false;
-  };
-  for (const std::string& w : words) {
-    if (is_back(w)) return PieceSide::kBack;
-  }
-  return PieceSide::kFront;
-}
 
 Pattern import_garmentcode(std::string_view text, const std::string& name) {
   const json doc = parse_json_text(text, name);

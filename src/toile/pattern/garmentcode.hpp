@@ -30,12 +30,4 @@ Pattern load_garmentcode(const std::filesystem::path& path);
 /// GarmentCode files are (Toile's own format has none). Never throws.
 bool looks_like_garmentcode(std::string_view text);
 
-/// The side a panel goes on, from its name: back when a word of the name
-/// (split at anything but letters and digits, and at lower-to-upper case
-/// changes) is "back", "bck", "bk" or "b", contains "back", or is "b" or
-/// "lb"/"rb" followed by a part (torso, sleeve, skirt, bodice, panel, hood,
-/// yoke, leg, collar, cuff, pocket), as in "left_btorso", "lbsleeve",
-/// "sleeve_b", "Lback"; front otherwise.
-PieceSide garmentcode_panel_side(std::string_view panel_name);
-
 }  // namespace toile

@@ -112,8 +112,7 @@ Garment skirt(const std::string& name, const Measurements& m, bool a_line) {
 // how much longer a front is between its underarm and its waist than the
 // back it is sewn to. A dartless front needs that length over the bust
 // (a bust dart would take it out at the side seam); the back's side seam
-// takes it in as ease, a few centimetres over 40 or more, within a seam's
-// gather (drape's check allows 10%).
+// takes it in as ease above the waist's notch.
 struct BodiceCut {
   double length = 0, half_hem = 0, half_hip = 0, half_waist = 0, half_bust = 0;
   double neck_drop = 0, armhole_drop = 0, bust_length = 0;
@@ -133,22 +132,31 @@ Piece bodice(const std::string& name, PieceSide side, const Measurements& m, con
   const double half_shoulder = m.shoulder_width / 2;
   const double half_neck = m.neck / 6 + 1;
   const double shoulder_y = length - m.shoulder_slope;
-  std::vector<Vec2> right_side{{c + cut.half_bust, underarm}};
-  if (waist_y > 0) right_side.insert(right_side.begin(), Vec2(c + cut.half_waist, waist_y));
-  if (hip_y > 0) right_side.insert(right_side.begin(), Vec2(c + cut.half_hip, hip_y));
+  // The side seam in two, notched at the waist, when the bodice reaches it:
+  // the front's bust length goes into the upper part as ease, and the
+  // lower parts, of one length, meet point for point.
+  std::vector<Vec2> right_side;
+  if (hip_y > 0) right_side.emplace_back(c + cut.half_hip, hip_y);
+  if (waist_y > 0) right_side.emplace_back(c + cut.half_waist, waist_y);
   Outline o(Vec2(0, 0));
   o.line("hem", {{2 * c, 0}});
-  o.line("right_side", right_side);
+  if (right_side.empty()) {
+    o.line("right_side", {{c + cut.half_bust, underarm}});
+  } else {
+    o.line("right_side", right_side);
+    o.line("right_side_top", {{c + cut.half_bust, underarm}});
+  }
   o.curve("right_armhole", {c + half_shoulder, underarm + 4}, {c + half_shoulder, shoulder_y});
   o.line("right_shoulder", {{c + half_neck, length}});
   o.curve("neck_right", {c + half_neck - 0.5, length - cut.neck_drop}, {c, length - cut.neck_drop});
   o.curve("neck_left", {c - half_neck + 0.5, length - cut.neck_drop}, {c - half_neck, length});
   o.line("left_shoulder", {{c - half_shoulder, shoulder_y}});
   o.curve("left_armhole", {c - half_shoulder, underarm + 4}, {c - cut.half_bust, underarm});
-  std::vector<Vec2> left_side;
-  if (waist_y > 0) left_side.emplace_back(c - cut.half_waist, waist_y);
-  if (hip_y > 0) left_side.emplace_back(c - cut.half_hip, hip_y);
-  return o.close(name, "left_side", side, left_side);
+  if (waist_y <= 0) return o.close(name, "left_side", side);
+  o.line("left_side_top", {{c - cut.half_waist, waist_y}});
+  return o.close(
+      name, "left_side", side,
+      hip_y > 0 ? std::vector<Vec2>{Vec2(c - cut.half_hip, hip_y)} : std::vector<Vec2>{});
 }
 
 // A bodice front held by the middle of each shoulder seam at the top of
@@ -164,12 +172,22 @@ std::vector<ConstraintPoint> shoulder_constraints(const Piece& front) {
           {"front", middle("left_shoulder"), "mid_shoulder_right"}};
 }
 
-// The seams of a bodice front and back: the sides and the shoulders.
+// The seams of a bodice front and back: the sides (above and below the
+// waist's notch, where they have one) and the shoulders.
 std::vector<Seam> bodice_seams(const Piece& front, const Piece& back) {
-  return {seam(front, "right_side", back, "left_side"),
-          seam(front, "left_side", back, "right_side"),
-          seam(front, "right_shoulder", back, "left_shoulder"),
-          seam(front, "left_shoulder", back, "right_shoulder")};
+  std::vector<Seam> seams = {seam(front, "right_side", back, "left_side"),
+                             seam(front, "left_side", back, "right_side")};
+  const auto has = [](const Piece& p, const std::string& edge_name) {
+    return std::any_of(p.edges.begin(), p.edges.end(),
+                       [&](const NamedEdge& e) { return e.name == edge_name; });
+  };
+  if (has(front, "right_side_top")) {
+    seams.push_back(seam(front, "right_side_top", back, "left_side_top"));
+    seams.push_back(seam(front, "left_side_top", back, "right_side_top"));
+  }
+  seams.push_back(seam(front, "right_shoulder", back, "left_shoulder"));
+  seams.push_back(seam(front, "left_shoulder", back, "right_shoulder"));
+  return seams;
 }
 
 Garment sleeveless_dress(const Measurements& m) {

@@ -41,7 +41,11 @@ Spring make_spring(const ClothModel& model, int a, int b, SpringKind kind) {
 }
 
 Triangle make_triangle(const ClothModel& model, int v0, int v1, int v2) {
-  return Triangle{{v0, v1, v2}, {model.uv_cm[v0], model.uv_cm[v1], model.uv_cm[v2]}};
+  return Triangle{{v0, v1, v2},
+                  {model.uv_cm[v0], model.uv_cm[v1], model.uv_cm[v2]},
+                  static_cast<std::size_t>(v0) < model.piece.size()
+                      ? model.piece[static_cast<std::size_t>(v0)]
+                      : 0};
 }
 
 double rest_area(const Triangle& triangle) {
@@ -125,6 +129,15 @@ void validate_cloth_model(const ClothModel& model) {
     check_particle(model.seams[s].a, n, where);
     check_particle(model.seams[s].b, n, where);
     if (model.seams[s].a == model.seams[s].b) fail(where + " sews a particle to itself");
+  }
+  for (std::size_t s = 0; s < model.sliders.size(); ++s) {
+    const SeamSlider& slider = model.sliders[s];
+    const std::string where = "seam slider " + std::to_string(s);
+    for (const int p : {slider.particle, slider.a, slider.b}) check_particle(p, n, where);
+    if (slider.particle == slider.a || slider.particle == slider.b) {
+      fail(where + " slides a particle along itself");
+    }
+    if (!(slider.t >= 0.0 && slider.t <= 1.0)) fail(where + " has t outside [0, 1]");
   }
 }
 

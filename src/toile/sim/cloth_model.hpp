@@ -30,12 +30,13 @@ struct Spring {
 };
 
 /// A triangle of the cloth surface (for areas, masses, rendering and
-/// collisions): three particles, counter-clockwise in uv, and each corner's uv
-/// (cm) in its own piece, so a particle welded from two pieces keeps both
-/// pieces' uvs.
+/// collisions): three particles, counter-clockwise in uv, each corner's uv
+/// (cm) in the triangle's piece, so a particle welded from two pieces keeps
+/// both pieces' uvs, and that piece's index.
 struct Triangle {
   std::array<int, 3> v{};
   std::array<Eigen::Vector2d, 3> uv_cm;
+  int piece = 0;
 };
 
 /// A constraint point (paper-notes §3.3): a particle held at a world position
@@ -53,6 +54,30 @@ struct SeamPair {
   int seam = -1;
 };
 
+/// A particle sewn to a point between two particles of the other side of
+/// its seam, (1 − t)·x_a + t·x_b: where a seam's sides have particles at
+/// different places (one side longer, a gather or ease; or a side crossing
+/// more grid lines), the particles that pair with none follow their place on
+/// the other side, so the seam is closed along its whole length. Merging
+/// zips them into the other side's triangles.
+struct SeamSlider {
+  int particle = 0;
+  int a = 0, b = 0;
+  double t = 0.0;
+  int seam = -1;  ///< the seam it belongs to, as SeamPair::seam
+  /// Pulled there while sewing; false: it only says where the particle lies
+  /// along the other side (the other side's particles slide along its own),
+  /// for merging.
+  bool pulls = true;
+};
+
+/// Where a slider's particle should be (m).
+inline Eigen::Vector3d slider_target(const std::vector<Eigen::Vector3d>& positions,
+                                     const SeamSlider& s) {
+  return (1.0 - s.t) * positions[static_cast<std::size_t>(s.a)] +
+         s.t * positions[static_cast<std::size_t>(s.b)];
+}
+
 struct ClothModel {
   std::vector<Eigen::Vector3d> positions;  ///< where each particle starts (m, world, y up)
   /// Each particle's point on its piece (cm, piece-local, v along the grain).
@@ -65,6 +90,7 @@ struct ClothModel {
   std::vector<int> fixed;                     ///< particles that never move
   std::vector<ConstraintTarget> constraints;  ///< held only in load phases
   std::vector<SeamPair> seams;                ///< pairs still to be sewn
+  std::vector<SeamSlider> sliders;            ///< seam particles sewn between two others
 
   int particle_count() const { return static_cast<int>(positions.size()); }
 };
@@ -74,7 +100,8 @@ struct ClothModel {
 /// length 0. The indices must be valid.
 Spring make_spring(const ClothModel& model, int a, int b, SpringKind kind);
 
-/// The triangle over particles v0, v1, v2 with the particles' uv.
+/// The triangle over particles v0, v1, v2 with the particles' uv, on v0's
+/// piece.
 Triangle make_triangle(const ClothModel& model, int v0, int v1, int v2);
 
 /// Rest area of a triangle (m², positive when counter-clockwise in uv).
@@ -87,9 +114,10 @@ std::vector<double> particle_areas(const ClothModel& model);
 /// Checks a model before it is simulated: per-particle arrays of one size,
 /// every index in range, finite values, no spring or triangle that repeats a
 /// particle, rest lengths ≥ 0 (> 0 except for seam springs), warp shares in
-/// [0, 1], triangles of positive rest area, and every particle that is not
-/// fixed in at least one triangle (so it has mass). Throws InputError naming
-/// the first problem found.
+/// [0, 1], triangles of positive rest area, every particle that is not
+/// fixed in at least one triangle (so it has mass), and sliders whose t is
+/// in [0, 1] and whose particle is not one of its two. Throws InputError
+/// naming the first problem found.
 void validate_cloth_model(const ClothModel& model);
 
 }  // namespace toile

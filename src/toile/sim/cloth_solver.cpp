@@ -143,6 +143,11 @@ ClothSolver::ClothSolver(const ClothModel& model, const FabricsByPiece& fabrics,
                                    limited};
   }
 
+  for (const SeamSlider& s : model.sliders) {
+    if (s.pulls) sliders_.push_back(s);
+  }
+  sliders_hold_ = model.seams.empty();
+  slider_alpha_tilde_ = 1.0 / (settings.seam_stiffness * h * h);
   state_ = make_cloth_state(model, fabrics);
   last_good_ = state_;
   forces_.assign(state_.positions.size(), Eigen::Vector3d::Zero());
@@ -179,10 +184,16 @@ StepReport ClothSolver::step(const StepMode& mode) {
     if (xpbd) project_springs(h);
     if (mode.length_correction) correct_lengths();
     close_captured_seams();
+    project_sliders();
     collide();
     // Again: the two particles of a closed seam pair, collided apart (each
-    // pushed from its own side of a crease, as under an arm), meet again.
+    // pushed from its own side of a crease, as under an arm), meet again,
+    // and so do the sliders while sewing. Not once sewn (the few sliders a
+    // merge cannot zip): over a convex body the straight line between a
+    // slider's two cuts inside it, and a particle pulled back onto that line
+    // would be pushed out again every substep, never coming to rest.
     close_captured_seams();
+    if (!sliders_hold_) project_sliders();
     update_velocities(h);
   }
   const StepReport report = check_state();
@@ -289,6 +300,28 @@ void ClothSolver::close_captured_seams() {
     if (held_count > 1) continue;  // two held points: nothing may move them together
     const Eigen::Vector3d centre = held_count == 1 ? held : Eigen::Vector3d(sum / mass);
     for (const int p : knot.particles) x[p] = centre;
+  }
+}
+
+// Each slider's particle toward its place between its two (Gauss–Seidel, in
+// order: sliders share particles). The constraint C = x_p − ((1 − t) x_a +
+// t x_b) has the generalised inverse mass w_p + (1 − t)² w_a + t² w_b
+// (Müller et al. 2007, "Position based dynamics", §3.3), and XPBD's
+// compliance (Macklin et al. 2016) of a seam spring while sewing.
+void ClothSolver::project_sliders() {
+  auto& x = state_.positions;
+  const double capture2 = settings_.seam_capture * settings_.seam_capture;
+  for (const SeamSlider& s : sliders_) {
+    const double wp = weights_[s.particle], wa = weights_[s.a], wb = weights_[s.b];
+    const double u = 1.0 - s.t;
+    const double w = wp + u * u * wa + s.t * s.t * wb;
+    if (w == 0.0) continue;
+    const Eigen::Vector3d c = x[s.particle] - (u * x[s.a] + s.t * x[s.b]);
+    const bool exact = sliders_hold_ || c.squaredNorm() < capture2;
+    const Eigen::Vector3d d = c / (w + (exact ? 0.0 : slider_alpha_tilde_));
+    x[s.particle] -= wp * d;
+    x[s.a] += (u * wa) * d;
+    x[s.b] += (s.t * wb) * d;
   }
 }
 

@@ -86,7 +86,10 @@ double spring_stiffness(const Spring& spring, const FabricProperties& fabric,
 class ClothSolver {
  public:
   /// Checks model, fabrics and settings (InputError naming the problem) and
-  /// starts from make_cloth_state(model, fabrics). Each spring takes its
+  /// starts from make_cloth_state(model, fabrics). The model's seam sliders
+  /// pull like seam springs while the model still has seam pairs to sew
+  /// (held exactly once closer than the seam capture distance), and hold
+  /// exactly once it has none (sewn and merged). Each spring takes its
   /// piece's stiffness and damping, each particle its pieces' mass; the
   /// colliders see one contact for the cloth: the thickest piece's
   /// thickness (no piece comes nearer the body than its own) and the mean
@@ -149,6 +152,7 @@ class ClothSolver {
   void project_springs(double h);
   void correct_lengths();
   void close_captured_seams();
+  void project_sliders();
   void collide();
   void update_velocities(double h);
   StepReport check_state() const;
@@ -162,6 +166,9 @@ class ClothSolver {
   std::vector<std::size_t>
       color_begin_;  // springs_ of colour c: [color_begin_[c], color_begin_[c + 1])
   std::vector<SeamKnot> seam_knots_;  // the seam springs' particles
+  std::vector<SeamSlider> sliders_;
+  bool sliders_hold_ = false;        // the model is merged: sliders hold exactly
+  double slider_alpha_tilde_ = 0.0;  // while sewing: a seam spring's compliance / h²
   std::vector<ConstraintTarget> constraints_;
   std::vector<const Collider*> colliders_;
   ClothState state_, last_good_;

@@ -34,11 +34,21 @@ ClothModel garment_cloth(const Garment& garment, double grid_cm, const PiecePlac
     const Piece& b = *garment.find_piece(seam.b.piece);
     const auto& [first_a, mesh_a] = pieces.at(a.name);
     const auto& [first_b, mesh_b] = pieces.at(b.name);
-    for (const auto& [pa, pb] :
-         pair_seam(mesh_a, span_particles(mesh_a, a, seam.a.span), mesh_b,
-                   span_particles(mesh_b, b, seam.b.span), seam.same_direction)) {
+    const std::vector<int> side_a = span_particles(mesh_a, a, seam.a.span);
+    const std::vector<int> side_b = span_particles(mesh_b, b, seam.b.span);
+    const auto pairs = pair_seam(mesh_a, side_a, mesh_b, side_b, seam.same_direction);
+    for (const auto& [pa, pb] : pairs) {
       if (first_a + pa != first_b + pb)
         model.seams.push_back({first_a + pa, first_b + pb, static_cast<int>(k)});
+    }
+    for (const SeamSlide& s :
+         slide_unpaired(mesh_a, side_a, mesh_b, side_b, seam.same_direction, pairs)) {
+      const int own = s.on_side_a ? first_a : first_b, other = s.on_side_a ? first_b : first_a;
+      const SeamSlider slider{own + s.particle,    other + s.from, other + s.to, s.t,
+                              static_cast<int>(k), s.pulls};
+      if (slider.particle != slider.a && slider.particle != slider.b) {
+        model.sliders.push_back(slider);
+      }
     }
   }
   return model;

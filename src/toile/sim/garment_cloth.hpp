@@ -15,7 +15,8 @@ using PiecePlacement = std::function<Eigen::Vector3d(const Piece&, const Vec2& p
 
 /// The cloth of a garment at grid spacing `grid_cm`: every piece's particles,
 /// its structural, shear and bending springs and its triangles, placed by
-/// `place`; every seam's particle pairs (pair_seam). Constraint points are not
+/// `place`; every seam's particle pairs (pair_seam) and sliders for the
+/// particles the pairs leave out (slide_unpaired). Constraint points are not
 /// held here: they need a body (the draping pipeline adds them).
 ClothModel garment_cloth(const Garment& garment, double grid_cm, const PiecePlacement& place);
 

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "toile/collide/collider.hpp"
+#include "toile/disjoint_sets.hpp"
 #include "toile/sim/cloth_model.hpp"
 #include "toile/sim/cloth_solver.hpp"
 #include "toile/sim/fabric_properties.hpp"
@@ -49,8 +50,9 @@ struct SewingReport {
 /// solver sews.
 ClothModel with_seam_springs(const ClothModel& model);
 
-/// Largest distance (m) between the particles of a seam pair; 0 without seams.
-double max_seam_gap(std::span<const Eigen::Vector3d> positions, std::span<const SeamPair> seams);
+/// Largest distance (m) between the particles of a seam pair, or between a
+/// slider's particle and its place on the other side; 0 without seams.
+double max_seam_gap(const std::vector<Eigen::Vector3d>& positions, const ClothModel& model);
 
 /// Sews `model`'s seam pairs: simulates the model plus one seam spring per
 /// pair with `settings` (drag from `sewing`), unload phase first, alternating
@@ -67,10 +69,25 @@ struct MergedCloth {
   std::vector<int> new_index;  ///< for every old particle, its particle in `model`
 };
 
+/// Bending springs across the seams of `model` (`welds` joins each seam
+/// pair): for two particles of different pieces welded into one, a spring
+/// from one's step into its piece, across the seam, to the other's, of the
+/// length the two steps have in line — the seam lies flat at rest and
+/// resists folding as the fabric does; for a slider, the same from its
+/// particle's step to that of the nearer of its two, offset along the seam
+/// by the distance between them. Without them a seam is a hinge, and the
+/// pieces fold flat onto each other along it.
+std::vector<Spring> bending_across_seams(const ClothModel& model, DisjointSets& welds);
+
 /// Welds each seam pair into one particle (pairs that share a particle weld
 /// together, e.g. at a corner where three pieces meet) at the mean of their
 /// positions; renumbers the rest in order; remaps springs, triangles, fixed
-/// particles and constraint points; drops seam springs, springs and
+/// particles and constraint points; zips each slider into the other side
+/// (its particle becomes a corner of the other piece's triangle along its
+/// two, split into a fan, and the structural spring between its two a chain
+/// through it, no nearer either end than 2% of the way), keeping
+/// as a slider only one whose two are no edge of a single triangle; adds
+/// bending_across_seams(); drops seam springs, springs and
 /// triangles that collapse onto one particle, and repeated springs (same two
 /// particles; the first is kept) and triangles (same three particles). A
 /// welded particle keeps the uv and piece of its lowest-index member; the
