@@ -348,6 +348,20 @@ TEST_P(Gather, MergingZipsTheSeamShut) {
   double area = 0.0;
   for (const Triangle& t : m.triangles) area += rest_area(t);
   EXPECT_NEAR(area, 1e-4 * (20 * height + 20 * 30), 1e-9);
+  // One structural spring per pair: two with different rest lengths (each
+  // side's) would fight and keep the seam from coming to rest. The seam
+  // line is as long as its shorter side (b's 30 cm), the longer eased in.
+  std::set<Edge> linked;
+  double seam_line = 0.0;
+  const auto on_seam = [&](int p) {
+    return std::abs(m.uv_cm[p].x() - (m.piece[p] == 0 ? 20.0 : 0.0)) < 1e-9;
+  };
+  for (const Spring& s : m.springs) {
+    if (s.kind != SpringKind::kStructural) continue;
+    EXPECT_TRUE(linked.insert(std::minmax(s.a, s.b)).second) << s.a << "-" << s.b;
+    if (on_seam(s.a) && on_seam(s.b)) seam_line += s.rest_length;
+  }
+  EXPECT_NEAR(seam_line, 0.30, 0.005);
 }
 
 INSTANTIATE_TEST_SUITE_P(Ratios, Gather, ::testing::Values(30.0, 31.0, 40.0, 60.0, 120.0),

@@ -168,6 +168,35 @@ namespace {
 // must keep some area.
 constexpr double kZipEnd = 0.02;
 
+// Merged, two springs can join the same two particles: along a seam both
+// pieces' edges now run through the same particles, and along an eased or
+// gathered one each piece gives the link its own rest length (the longer
+// side's longer by the ease; on a 2:1 gather one side's skip-one bending
+// spring joins what the other side's structural spring does). Two springs
+// on one pair with different rest lengths fight every substep, and the
+// cloth there never comes to rest; one is kept, the shorter: the seam is as
+// long as its shorter side, and the longer side is eased (compressed) into
+// it, as sewn.
+void keep_one_spring_per_pair(std::vector<Spring>& springs) {
+  std::map<std::pair<int, int>, std::size_t> kept;
+  std::vector<char> drop(springs.size(), 0);
+  for (std::size_t k = 0; k < springs.size(); ++k) {
+    const auto [it, fresh] = kept.try_emplace(std::minmax(springs[k].a, springs[k].b), k);
+    if (fresh) continue;
+    std::size_t& first = it->second;
+    if (springs[k].rest_length < springs[first].rest_length) {
+      drop[first] = 1;
+      first = k;
+    } else {
+      drop[k] = 1;
+    }
+  }
+  std::size_t next = 0;
+  for (std::size_t k = 0; k < springs.size(); ++k)
+    if (!drop[k]) springs[next++] = springs[k];
+  springs.resize(next);
+}
+
 // The sliders zipped into the other side: each slider's particle becomes a
 // corner of the other piece's triangle along its two, which is split into a
 // fan, and the structural spring between its two into a chain through it.
@@ -279,6 +308,8 @@ std::vector<SeamSlider> zip_sliders(const ClothModel& model, const std::vector<i
       const Spring original = out.springs[spring->second];
       dropped_springs.push_back(spring->second);
       for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+        // A later zip may split this link again (a fan's corner edge).
+        spring_of[std::minmax(chain[i], chain[i + 1])] = out.springs.size();
         out.springs.push_back({chain[i], chain[i + 1], 0.01 * (uvs[i + 1] - uvs[i]).norm(),
                                original.warp_share, SpringKind::kStructural});
       }
@@ -317,17 +348,15 @@ MergedCloth merge_sewn_pieces(const ClothModel& model) {
   }
   for (std::size_t j = 0; j < members.size(); ++j) out.positions[j] /= members[j];
 
-  std::set<std::pair<int, int>> spring_pairs;
   for (Spring s : bending_across_seams(model, welds)) {
     s.a = merged.new_index[s.a];
     s.b = merged.new_index[s.b];
-    if (s.a != s.b && spring_pairs.insert(std::minmax(s.a, s.b)).second) out.springs.push_back(s);
+    if (s.a != s.b) out.springs.push_back(s);
   }
   for (Spring s : model.springs) {
     s.a = merged.new_index[s.a];
     s.b = merged.new_index[s.b];
-    if (s.kind == SpringKind::kSeam || s.a == s.b) continue;
-    if (spring_pairs.insert(std::minmax(s.a, s.b)).second) out.springs.push_back(s);
+    if (s.kind != SpringKind::kSeam && s.a != s.b) out.springs.push_back(s);
   }
   std::set<std::array<int, 3>> triangle_sets;
   for (Triangle t : model.triangles) {
@@ -349,6 +378,7 @@ MergedCloth merge_sewn_pieces(const ClothModel& model) {
     for (int* p : {&s.particle, &s.a, &s.b}) *p = merged.new_index[*p];
     out.sliders.push_back(s);
   }
+  keep_one_spring_per_pair(out.springs);
   return merged;
 }
 
