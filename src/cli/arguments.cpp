@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,18 @@ void refuse_standard_output_folder(std::string_view option, const std::string& v
   if (value == "-") {
     throw UsageError(std::string(option) + " names a folder; it cannot be standard output (-)");
   }
+}
+
+void refuse_other_extension(std::string_view option, const std::string& value,
+                            std::string_view extension, std::string_view writes) {
+  if (value.empty() || value == "-") return;
+  std::string given = std::filesystem::path(value).extension().string();
+  std::transform(given.begin(), given.end(), given.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (given.empty() || given == extension)
+    return;  // no extension: a device, a FIFO, the user's choice
+  throw UsageError(std::string(option) + " " + value + ": " + std::string(option) + " writes " +
+                   std::string(writes) + "; name it *" + std::string(extension));
 }
 
 }  // namespace toile::cli

@@ -57,6 +57,13 @@ bool refuse_two_standard_outputs(std::initializer_list<NamedOutput> outputs);
 /// Throws UsageError for a folder option given as "-".
 void refuse_standard_output_folder(std::string_view option, const std::string& value);
 
+/// Throws UsageError when a file output's name ends in another extension
+/// than `extension` (any case; "-", "" and a name without one pass, as
+/// /dev/null or a FIFO): a glTF written as drape.png would open in nothing.
+/// `writes` says what the option writes.
+void refuse_other_extension(std::string_view option, const std::string& value,
+                            std::string_view extension, std::string_view writes);
+
 Runner add_map_command(CLI::App& app);
 Runner add_demo_command(CLI::App& app);
 Runner add_pattern_command(CLI::App& app);
@@ -70,6 +77,7 @@ inline constexpr std::string_view kDefaultDrapeGarment = "sleeveless_dress";
 struct DrapeJob {
   std::string body, avatar, landmarks;  ///< no body file: the avatar (default size)
   ImportOptions import_options;
+  Facing facing = Facing::kAuto;
   std::string pattern, garment, fabric;    ///< no pattern: the built-in sample `garment`
   std::vector<std::string> piece_fabrics;  ///< PIECE=FABRIC: a piece's own fabric
   std::string catalog;  ///< for style:/fabric: references; empty: the default catalog

@@ -160,6 +160,8 @@ int run_drape(const DrapeJob& job) {
   }
   const bool to_stdout = refuse_two_standard_outputs(
       {{"-o", &job.glb}, {"--obj", &job.obj}, {"--report", &job.report}});
+  refuse_other_extension("-o", job.glb, ".glb", "a glTF binary (PNG views: --renders; OBJ: --obj)");
+  refuse_other_extension("--obj", job.obj, ".obj", "a Wavefront OBJ");
   refuse_standard_output_folder("--renders", job.renders);
   refuse_standard_output_folder("--fit-map", job.fit_map);
   // With an output on standard output, the messages go to stderr.
@@ -172,10 +174,11 @@ int run_drape(const DrapeJob& job) {
   settings.stop_after = job.stop_after;
 
   const DrapeBody body =
-      job.body.empty() ? avatar_body(job.avatar.empty() ? kDefaultAvatarSize : job.avatar)
-                       : load_body(job.body, job.import_options,
-                                   job.landmarks.empty() ? std::nullopt
-                                                         : std::optional<fs::path>(job.landmarks));
+      job.body.empty()
+          ? avatar_body(job.avatar.empty() ? kDefaultAvatarSize : job.avatar)
+          : load_body(job.body, job.import_options,
+                      job.landmarks.empty() ? std::nullopt : std::optional<fs::path>(job.landmarks),
+                      job.facing);
   std::vector<std::string> notes;
   const Garment garment = choose_garment(job, body, notes);
   const std::string fabric = !job.fabric.empty()       ? job.fabric
@@ -263,10 +266,17 @@ Runner add_drape_command(CLI::App& app) {
   const std::map<std::string, UpAxis> axes{
       {"auto", UpAxis::kAuto}, {"x", UpAxis::kX}, {"y", UpAxis::kY}, {"z", UpAxis::kZ}};
   cmd->add_option("--up", job->import_options.up,
-                  "Body file up axis: auto (the longest extent), x, y, z")
+                  "Body file up axis: auto (found from the body: its height, its feet), x, y, z")
       ->transform(CLI::CheckedTransformer(axes).description(""))
       ->default_str("auto");
-  cmd->add_option("--landmarks", job->landmarks, "Landmark side file overriding found landmarks")
+  const std::map<std::string, Facing> facings{{"auto", Facing::kAuto}, {"file", Facing::kAsFile}};
+  cmd->add_option("--facing", job->facing,
+                  "Body's front: auto (where its feet point), or file (as the file has it)")
+      ->transform(CLI::CheckedTransformer(facings).description(""))
+      ->default_str("auto");
+  cmd->add_option("--landmarks", job->landmarks,
+                  "Landmark side file: landmarks that replace the found ones, or that the body "
+                  "lacks")
       ->check(CLI::ExistingFile);
   cmd->add_option("--pattern", job->pattern, "Pattern file (.cloth or .json), or style:NAME")
       ->check(existing_file_or_item_ref());

@@ -75,7 +75,7 @@ inline TriangleMesh read_obj(const std::string& path, double scale) {
 }
 
 /// ankle < knee < crotch < hips < waist < bust < armpit ≤ shoulder < neck in
-/// y; left at +x, right at −x; front ahead of back.
+/// y, wrist ≤ elbow < shoulder; left at +x, right at −x; front ahead of back.
 inline void expect_anatomical_order(const Landmarks& l) {
   auto y = [&](const std::string& name) { return l.at(name).y(); };
   for (const std::string side : {"_left", "_right"}) {
@@ -84,7 +84,7 @@ inline void expect_anatomical_order(const Landmarks& l) {
     EXPECT_LT(y("armpit" + side), y("shoulder" + side) + 1e-9);
     EXPECT_LT(y("shoulder" + side), y("neck"));
     EXPECT_GT(y("armpit" + side), y("bust"));
-    EXPECT_LT(y("wrist" + side), y("elbow" + side));
+    EXPECT_LT(y("wrist" + side), y("elbow" + side) + 0.01);  // hanging, or level in a T-pose
     EXPECT_LT(y("elbow" + side), y("shoulder" + side));
   }
   EXPECT_LT(y("crotch"), y("hips"));

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -179,16 +180,21 @@ class OverrideFile : public ::testing::Test {
   }
 };
 
-TEST_F(OverrideFile, ReplacesAndAddsPoints) {
-  Landmarks l;
-  l.points["waist"] = Eigen::Vector3d(0, 1, 0);
-  l.points["neck"] = Eigen::Vector3d(0, 1.5, 0);
-  const auto path = write(
-      "overrides.json", R"({"landmarks": {"waist": [0.01, 1.02, -0.03], "navel": [0, 1.0, 0.1]}})");
-  apply_landmark_overrides(l, path);
-  EXPECT_EQ(l.at("waist"), Eigen::Vector3d(0.01, 1.02, -0.03));
-  EXPECT_EQ(l.at("navel"), Eigen::Vector3d(0, 1.0, 0.1));
-  EXPECT_EQ(l.at("neck"), Eigen::Vector3d(0, 1.5, 0));  // untouched
+// A given landmark replaces the found one, and what is measured there is
+// measured at its height: a waist given 4 cm lower has the girth of the
+// section there, not of the found waist.
+TEST_F(OverrideFile, GivenLandmarksReplaceTheFoundOnes) {
+  const TriangleMesh body = make_avatar(avatar_size("women-40").measurements);
+  const Landmarks found = find_landmarks(body);
+  Landmarks given;
+  const Eigen::Vector3d lower = found.at("waist") - Eigen::Vector3d(0, 0.04, 0);
+  given.points["waist"] = lower;
+  const Landmarks l = find_landmarks(body, given);
+  EXPECT_EQ(l.at("waist"), lower);
+  EXPECT_NE(l.girths_cm.at("waist"), found.girths_cm.at("waist"));
+  EXPECT_NEAR(l.at("waist_front").y(), lower.y(), 1e-12);
+  EXPECT_EQ(l.at("bust"), found.at("bust"));
+  EXPECT_EQ(l.at("elbow_left"), found.at("elbow_left"));
 }
 
 TEST_F(OverrideFile, RoundTripsFoundLandmarks) {
@@ -203,18 +209,21 @@ TEST_F(OverrideFile, RoundTripsFoundLandmarks) {
     first = false;
   }
   json += "}}";
-  Landmarks read;
-  apply_landmark_overrides(read, write("all.json", json));
+  const Landmarks read = read_landmark_file(write("all.json", json));
   ASSERT_EQ(read.points.size(), found.points.size());
   for (const auto& [name, p] : found.points) EXPECT_EQ(read.at(name), p) << name;
+  // Every name found is a name a file may give.
+  for (const auto& [name, p] : found.points) {
+    EXPECT_NE(std::find(landmark_names().begin(), landmark_names().end(), name),
+              landmark_names().end())
+        << name;
+  }
 }
 
 TEST_F(OverrideFile, BadContentNamesTheFileAndTheKey) {
-  Landmarks l;
-  l.points["waist"] = Eigen::Vector3d(0, 1, 0);
   const auto bad_json = write("bad.json", R"({"landmarks": {"waist": [0, 1, )");
   try {
-    apply_landmark_overrides(l, bad_json);
+    read_landmark_file(bad_json);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(bad_json.string()), std::string::npos) << e.what();
@@ -222,15 +231,23 @@ TEST_F(OverrideFile, BadContentNamesTheFileAndTheKey) {
   const auto bad_entry =
       write("entry.json", R"({"landmarks": {"waist": [0, 1, 0], "knee_left": [0, "high", 0]}})");
   try {
-    apply_landmark_overrides(l, bad_entry);
+    read_landmark_file(bad_entry);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(bad_entry.string()), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("knee_left"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(l.at("waist"), Eigen::Vector3d(0, 1, 0));  // unchanged after a failed read
-  EXPECT_THROW(apply_landmark_overrides(l, write("shape.json", R"({"points": {}})")), InputError);
-  EXPECT_THROW(apply_landmark_overrides(l, "/nonexistent/landmarks.json"), InputError);
+  const auto unknown = write("unknown.json", R"({"landmarks": {"navle": [0, 1, 0]}})");
+  try {
+    read_landmark_file(unknown);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("landmarks.navle: no such landmark"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("shoulder_left"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_landmark_file(write("shape.json", R"({"points": {}})")), InputError);
+  EXPECT_THROW(read_landmark_file("/nonexistent/landmarks.json"), InputError);
 }
 
 }  // namespace

@@ -277,6 +277,14 @@ TEST(Cli, DrapeRefusesBadBodiesAndPatternsAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_EQ(run("drape --avatar women-99 -o " + out).code, 1);
   EXPECT_EQ(run("drape --body a.obj --avatar women-38").code, 2);
+  // An output named for another format: a glTF written as a PNG opens in
+  // nothing. Refused before any work, naming what to use instead.
+  const std::string png = (dir.path() / "drape.png").string();
+  const Outcome as_png = run("drape -o " + png);
+  EXPECT_EQ(as_png.code, 2) << as_png.output;
+  EXPECT_NE(as_png.output.find("--renders"), std::string::npos) << as_png.output;
+  EXPECT_EQ(run("drape -o " + out + " --obj " + (dir.path() / "body.glb").string()).code, 2);
+  EXPECT_FALSE(std::filesystem::exists(png));
   // A piece's own fabric: malformed, an unknown fabric, a piece the garment lacks.
   const Outcome no_piece = run("drape --piece-fabric =denim -o " + out);
   EXPECT_EQ(no_piece.code, 2) << no_piece.output;

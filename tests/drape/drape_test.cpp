@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "drape/default_avatar.hpp"
 #include "test_util.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/collide/body_collider.hpp"
@@ -27,10 +28,7 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-const DrapeBody& avatar() {
-  static const DrapeBody body = avatar_body(kDefaultAvatarSize);
-  return body;
-}
+const DrapeBody& avatar() { return test::default_avatar(); }
 
 const BodyCollider& avatar_collider() {
   static const BodyCollider collider(avatar().mesh);

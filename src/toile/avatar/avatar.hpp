@@ -9,11 +9,15 @@
 // landmarks".
 //
 // Frame: metres, y up, feet at y = 0, facing +z (the body's left at +x), the
-// bounding box centred on x = z = 0, arms in an A-pose 40° from vertical.
+// bounding box centred on x = z = 0, arms by default in an A-pose 40° from
+// vertical.
 
+#include <map>
 #include <span>
 #include <string>
 #include <string_view>
+
+#include <Eigen/Core>
 
 #include "toile/mesh/triangle_mesh.hpp"
 
@@ -60,6 +64,35 @@ struct AvatarSettings {
   double resolution_m = 0.0185;   ///< grid cell of the polygonization, m (≈ 40k–55k triangles)
   int smoothing_iterations = 10;  ///< Taubin λ|μ iterations after polygonizing
 };
+
+/// How the avatar stands. Both sides are posed alike (the body stays
+/// mirror-symmetric about x = 0).
+struct AvatarPose {
+  double arm_angle_deg =
+      40;  ///< each arm from vertical, in the frontal plane: 20 (by the sides) to 90 (T-pose)
+  double leg_spread_deg = 0;  ///< each leg turned out about its hip joint: 0 to 15
+};
+
+/// A posed avatar and its skeleton's points, in the mesh's frame (m):
+/// shoulder_left/right (shoulder points), shoulder_joint_*, elbow_*,
+/// wrist_*, hip_joint_*, knee_*, ankle_* and crotch. Joints are centres
+/// inside the limb, not surface points; tests compare them with the
+/// landmarks found on the surface.
+struct Avatar {
+  TriangleMesh mesh;
+  std::map<std::string, Eigen::Vector3d> joints;
+  double arm_clearance_m =
+      0;  ///< m, the narrowest gap between an arm and the torso below the armpits
+};
+
+/// The body of those measurements in that pose: the mesh as make_avatar's.
+/// With the legs spread the soles rise, so the body is moved down onto
+/// y = 0 and stands lower than `m.height`. InputError naming the
+/// measurement or pose angle when one is out of range, or the arm angle
+/// when it puts the arms closer than 2 cm to the torso below the armpits
+/// (fuller figures need wider arms), with the angle that keeps them apart.
+Avatar make_posed_avatar(const BodyMeasurements& m, const AvatarPose& pose,
+                         const AvatarSettings& settings = {});
 
 /// The body of those measurements: a closed 2-manifold with outward
 /// (counter-clockwise) triangles and vertex normals, in the frame above, its

@@ -2,8 +2,11 @@
 # skeleton, polygonized and smoothed) and landmarks found on any body.
 add_library(toile_avatar
   avatar/avatar.cpp
+  avatar/body_frame.cpp
+  avatar/body_slicer.cpp
   avatar/convex_hull.cpp
   avatar/isosurface.cpp
+  avatar/landmark_finders.cpp
   avatar/landmarks.cpp
 )
 target_include_directories(toile_avatar PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -5,25 +5,47 @@
 #include <limits>
 
 #include "toile/avatar/avatar.hpp"
+#include "toile/avatar/body_frame.hpp"
 #include "toile/collide/point_triangle.hpp"
 #include "toile/error.hpp"
 
 namespace toile {
 
 DrapeBody load_body(const std::filesystem::path& file, const ImportOptions& options,
-                    const std::optional<std::filesystem::path>& landmark_file) {
-  ImportedMesh imported = import_mesh(file, options);
+                    const std::optional<std::filesystem::path>& landmark_file, Facing facing) {
+  // Up found from the body, not from the file's longest extent (a T-pose's
+  // arm span is as long as its height).
+  ImportOptions as_is = options;
+  if (options.up == UpAxis::kAuto) as_is.up = UpAxis::kY;
+  ImportedMesh imported = import_mesh(file, as_is);
   DrapeBody body;
   body.source = file.string();
   body.mesh = std::move(imported.mesh);
-  body.to_file_axes = imported.rotation.transpose();
   body.warnings = std::move(imported.warnings);
+  Eigen::Matrix3d rotation = imported.rotation;  // file axes → the simulation's
+  if (options.up == UpAxis::kAuto || facing == Facing::kAuto) {
+    const BodyFrame frame = standing_frame(body.mesh, options.up == UpAxis::kAuto);
+    for (Eigen::Vector3d& p : body.mesh.positions) p = frame.rotation * p;
+    for (Eigen::Vector3d& n : body.mesh.normals) n = frame.rotation * n;
+    rotation = frame.rotation * rotation;
+    body.warnings.insert(body.warnings.end(), frame.notes.begin(), frame.notes.end());
+  }
+  body.to_file_axes = rotation.transpose();
+  Landmarks given;
+  if (landmark_file) {
+    given = read_landmark_file(*landmark_file);
+    for (auto& [name, p] : given.points) p = rotation * p;
+  }
   try {
-    body.landmarks = find_landmarks(body.mesh);
+    body.landmarks = find_landmarks(body.mesh, given);
   } catch (const InputError& e) {
     throw InputError(file.string() + ": " + e.what());
   }
-  if (landmark_file) apply_landmark_overrides(body.landmarks, *landmark_file);
+  if (!body.landmarks.girths_cm.contains("upper_arm")) {
+    body.warnings.push_back(
+        "no arm was measured (elbows and wrists given): sleeves are drafted to the standard "
+        "upper arm graded with the bust");
+  }
   return body;
 }
 
@@ -104,7 +126,11 @@ Measurements body_measurements(const DrapeBody& body) {
   m.waist = girth("waist");
   m.hip = girth("hips");
   m.neck = girth("neck");
-  m.upper_arm = girth("upper_arm");
+  // A dress form has no arms to measure: the standard block's upper arm,
+  // graded with the bust (load_body warns).
+  m.upper_arm = l.girths_cm.contains("upper_arm")
+                    ? girth("upper_arm")
+                    : Measurements{}.upper_arm * m.bust / Measurements{}.bust;
   m.waist_to_hip = y("waist") - y("hips");
   m.waist_to_knee = y("waist") - pair_y("knee");
   // A tape over the back, not the straight distance: the back of a bodice

@@ -29,10 +29,22 @@ struct DrapeBody {
   std::vector<std::string> warnings;  ///< the import's findings (holes, guessed units, …)
 };
 
-/// Imports a body file (import_mesh) and finds its landmarks, then applies
-/// the landmark side file when one is given. Throws InputError naming the file.
+/// How a body file's front is taken.
+enum class Facing {
+  kAuto,    ///< found from the body (where its feet point): turned to face +z
+  kAsFile,  ///< as the file has it (after its up axis is brought to y)
+};
+
+/// Imports a body file (import_mesh) and stands it y up, facing +z: with
+/// `options.up` auto, its up axis found from the body (standing_frame), not
+/// from its longest extent; its facing found unless `facing` says as the
+/// file has it. Then finds its landmarks, given those of a landmark side
+/// file first (its points in metres, in the body file's own axes; a
+/// landmark the finders cannot find may be given there). Throws InputError
+/// naming the file.
 DrapeBody load_body(const std::filesystem::path& file, const ImportOptions& options = {},
-                    const std::optional<std::filesystem::path>& landmark_file = std::nullopt);
+                    const std::optional<std::filesystem::path>& landmark_file = std::nullopt,
+                    Facing facing = Facing::kAuto);
 
 /// The built-in avatar of a named size (avatar_sizes()) with its landmarks.
 DrapeBody avatar_body(std::string_view size);
@@ -45,7 +57,9 @@ DrapeBody avatar_body(std::string_view size);
 /// heights (from the shoulder line's end at the neck: the waist length, the
 /// shoulder slope to the shoulder points, clamped to 1–8 cm, and the
 /// armhole, 2 cm below the armpit).
-/// The upper arm's girth is the fuller arm's.
+/// The upper arm's girth is the fuller arm's; on a body whose arms were not
+/// measured (a dress form, its elbows and wrists given) the standard
+/// block's, graded with the bust.
 /// InputError when a landmark it needs is missing (a side file may drop none).
 Measurements body_measurements(const DrapeBody& body);
 

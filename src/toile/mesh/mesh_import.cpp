@@ -333,7 +333,9 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const ImportOptions&
   }
   result.rotation = rotation_to_y_up(up);
 
-  const double height = extent[up];  // file units
+  // A standing person's height, or a T-pose's arm span (as long): either
+  // tells the unit, whichever axis is up.
+  const double height = extent.maxCoeff();  // file units
   switch (options.unit) {
     case LengthUnit::kMetre:
       result.metres_per_unit = 1.0;

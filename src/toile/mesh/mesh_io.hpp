@@ -81,8 +81,9 @@ struct ImportedMesh {
 /// the bounding box diagonal, as check_mesh) so the topology is the
 /// surface's.
 ///
-/// Auto units: the power of ten (m, dm, cm, mm) that makes the up-axis
-/// extent a plausible human height (0.5–2.6 m); metres, with a warning, when
+/// Auto units: the power of ten (m, dm, cm, mm) that makes the longest
+/// extent (a person's height, or a T-pose's arm span) a plausible human size
+/// (0.5–2.6 m); metres, with a warning, when
 /// none does. Auto up: the longest extent. A z-up file turns by −90° about x
 /// (x, y, z) → (x, z, −y), an x-up file by +90° about z (x, y, z) → (−y, x, z),
 /// so a z-up body that faces −y (Blender's front) faces +z.
