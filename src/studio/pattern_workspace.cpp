@@ -125,7 +125,11 @@ void PatternWorkspace::build_ui() {
       b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     return a;
   };
-  file_button("new", tr("New"), [this] { set_garment(Garment{"garment", {}, {}, {}, {}}); });
+  file_button("new", tr("New"), [this] {
+    Garment blank;
+    blank.name = "garment";
+    set_garment(blank);
+  });
   file_button("open", tr("Open…"), [this] {
     const QString f = QFileDialog::getOpenFileName(
         this, tr("Open pattern"), {}, tr("Patterns (*.cloth *.json);;GarmentCode (*.json)"));

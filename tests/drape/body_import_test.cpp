@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,6 +36,9 @@ struct FileFrame {
   Eigen::Matrix3d rotation;
   V offset;
 };
+
+// gtest prints a parameter by its name, not its bytes.
+void PrintTo(const FileFrame& f, std::ostream* os) { *os << f.name; }
 
 Eigen::Matrix3d rows(const V& x, const V& y, const V& z) {
   Eigen::Matrix3d m;

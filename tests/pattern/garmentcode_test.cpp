@@ -111,6 +111,7 @@ TEST(GarmentCode, ImportsASyntheticPatternAsComputedByHand) {
                             {"e0", {3, 0}}, {"e1", {2, 3}}, {"e2", {1, 2}}, {"e3", {0, 1}}}));
   EXPECT_EQ(back.side, PieceSide::kBack);
   EXPECT_EQ(*back.translation_cm, Vec3(0, 0, -10));
+  EXPECT_EQ(g.placed_for, "garment_pattern_generator");  // its top is 10 cm up, by a pelvis
 
   // GarmentCode sews a's start to b's end; right_wrong and each reversed
   // panel flip that.
@@ -353,6 +354,11 @@ TEST(GarmentCodeFiles, ImportWithTheirPanelsAndStitches) {
     const Garment& g = pattern.garments[0];
     EXPECT_EQ(g.pieces.size(), ex.panels);
     ASSERT_EQ(g.seams.size(), ex.stitches);
+    // Each dataset's own frame: GarmentCode's bodies stand on y = 0, GPG's
+    // SMPL template has its pelvis at the origin.
+    EXPECT_EQ(g.placed_for, std::string_view(ex.file).starts_with("garmentcode/")
+                                ? "garmentcode"
+                                : "garment_pattern_generator");
 
     // The file itself, read independently, for where each stitch's ends are.
     const nlohmann::json raw = nlohmann::json::parse(read_file(path.string()));

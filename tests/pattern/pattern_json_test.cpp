@@ -23,6 +23,7 @@ Garment full_garment() {
   Garment g;
   g.name = "wrap \"top\" — ü";
   g.fabric = "cotton/jersey~1";
+  g.placed_for = "garmentcode";
   Piece front;
   front.name = "front";
   front.outline = {{0, 0}, {40.1, 0}, {40.1, 1.0 / 3.0}, {40.1, 60}, {0, 60}};

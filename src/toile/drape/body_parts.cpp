@@ -30,6 +30,20 @@ std::size_t chain_index(BodyPart part) {
 constexpr double kSampleSpacingCm = 4.0;  // the samples of a piece's area that vote
 constexpr double kLimbMajority = 0.7;
 
+// A sample's part: the limb it lies nearest when it is out on that limb,
+// below the hip joint for a leg, beyond the shoulder joint across for an
+// arm; else the torso (a skirt's side panel by the hips lies nearer the
+// thigh's top than the body's centre line, and hands hang by the hips).
+BodyPart out_on_its_limb(const BodySkeleton& skeleton, BodyPart nearest, const Eigen::Vector3d& p,
+                         double centre_x) {
+  if (nearest == BodyPart::kTorso || nearest == BodyPart::kHead) return BodyPart::kTorso;
+  const Eigen::Vector3d& root = skeleton.chain(nearest).joints.front();
+  if (nearest == BodyPart::kLeftLeg || nearest == BodyPart::kRightLeg)
+    return p.y() < root.y() ? nearest : BodyPart::kTorso;
+  const double side = root.x() > centre_x ? 1.0 : -1.0;
+  return side * (p.x() - root.x()) > 0 ? nearest : BodyPart::kTorso;
+}
+
 }  // namespace
 
 const BodyChain& BodySkeleton::chain(BodyPart part) const {
@@ -103,7 +117,7 @@ std::vector<BodyPart> assign_body_parts(const Garment& garment, const PiecePlace
       constexpr double kStraddle = 0.02;  // m past the centre line
       left_of_centre |= p.x() > centre_x + kStraddle;
       right_of_centre |= p.x() < centre_x - kStraddle;
-      ++votes[nearest_body_part(skeleton, p)];
+      ++votes[out_on_its_limb(skeleton, nearest_body_part(skeleton, p), p, centre_x)];
     }
     const auto most =
         std::max_element(votes.begin(), votes.end(),

@@ -54,8 +54,9 @@ BodyPart nearest_body_part(const BodySkeleton& skeleton, const Eigen::Vector3d& 
 /// (piece_role: a sleeve of a side, a trouser leg of a side) when it says
 /// one; otherwise, where `place` puts it on a body of this skeleton: the
 /// torso when the piece straddles the body's centre line, else a limb when
-/// over 70% of its area (samples 4 cm apart) lies nearest that limb's chain,
-/// else the torso.
+/// over 70% of its area (samples 4 cm apart) lies nearest that limb's chain
+/// and out on the limb (below its hip joint, beyond its shoulder joint
+/// across), else the torso.
 std::vector<BodyPart> assign_body_parts(const Garment& garment, const PiecePlacement& place,
                                         const BodySkeleton& skeleton);
 

@@ -444,8 +444,12 @@ void measure_limbs(const Garment& garment, const ClothModel& cloth, double grid_
        {BodyPart::kLeftArm, BodyPart::kRightArm, BodyPart::kLeftLeg, BodyPart::kRightLeg}) {
     std::vector<char> on_limb(garment.pieces.size(), 0);
     std::vector<std::string> names;
+    // Only pieces whose names say the limb (a sleeve, a trouser leg of a
+    // side): a piece put there by where it starts may be a skirt's side
+    // panel that a dataset laid out by the hand.
     for (std::size_t k = 0; k < parts.size(); ++k) {
-      if (parts[k] == part) on_limb[k] = 1, names.push_back(garment.pieces[k].name);
+      if (parts[k] == part && piece_role(garment.pieces[k].name).part == part)
+        on_limb[k] = 1, names.push_back(garment.pieces[k].name);
     }
     if (names.empty()) continue;
     LimbCoverage c = limb_coverage(cloth, skeleton.chain(part), on_limb, grid_cm);

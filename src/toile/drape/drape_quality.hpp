@@ -13,8 +13,9 @@
 // - every seam after the merge: each side's particles (the corners of its
 //   piece's boundary edges along the seam's span) must lie on the other
 //   side's draped line;
-// - pieces off their body part: each limb's pieces (sleeves, trouser legs)
-//   must go round that limb, and no particle may lie below the floor.
+// - pieces off their body part: each limb's pieces whose names say that
+//   limb (sleeves, trouser legs of a side) must go round it, and no particle
+//   may lie below the floor.
 // Folded edges (two triangles turned more than 150° onto each other) are
 // reported, not judged: cloth creases that sharply under an arm.
 

@@ -5,9 +5,14 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
+#include <string>
 
 #include <Eigen/Geometry>
 
+#include "toile/drape/body_map.hpp"
+#include "toile/drape/body_parts.hpp"
+#include "toile/drape/reference_bodies.hpp"
 #include "toile/error.hpp"
 #include "toile/pattern/discretize.hpp"
 
@@ -119,36 +124,19 @@ Eigen::Vector2d torso_extent(const Landmarks& lm, double cx, double cz, double y
   return extent;
 }
 
-// The rotation of GarmentCode's XYZ Euler angles (degrees): extrinsic x,
-// then y, then z, as scipy's from_euler("xyz"), which GarmentCode uses.
-Eigen::Matrix3d euler_xyz(const Vec3& deg) {
-  const Vec3 r = deg * (std::numbers::pi / 180.0);
-  return (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
 Eigen::Vector3d pattern_position(const Piece& piece, const Vec2& p) {
-  const Vec3 rotation = piece.rotation_deg.value_or(Vec3::Zero());
-  return kCm * (euler_xyz(rotation) * Vec3(p.x(), p.y(), 0.0) + *piece.translation_cm);
+  return kCm * *own_position_cm(piece, p);
 }
 
-// Keeps the pattern's own placement only when every piece has one and the
-// garment lands on the body: its centre inside the body's box.
-bool pattern_placement_fits(const Garment& garment, const DrapeBody& body,
-                            std::vector<std::string>& notes) {
-  Eigen::AlignedBox3d garment_box;
+// The box of the garment as its own placement puts it (m); nothing when a
+// piece has none.
+std::optional<Eigen::AlignedBox3d> own_placement_box(const Garment& garment) {
+  Eigen::AlignedBox3d box;
   for (const Piece& piece : garment.pieces) {
-    if (!piece.translation_cm) return false;
-    for (const Vec2& v : piece.outline) garment_box.extend(pattern_position(piece, v));
+    if (!piece.translation_cm) return std::nullopt;
+    for (const Vec2& v : piece.outline) box.extend(pattern_position(piece, v));
   }
-  const Eigen::AlignedBox3d body_box = mesh_bounds(body.mesh);
-  if (body_box.contains(garment_box.center())) return true;
-  notes.push_back(
-      "the pattern's own 3D placement is not on this body (its centre lies outside "
-      "the body's box); arranged by the body's landmarks instead");
-  return false;
+  return box;
 }
 
 struct TorsoWrap {
@@ -197,16 +185,119 @@ bool clears_body(const Wrap& wrap, const std::vector<Vec2>& probes, const BodyCo
   return true;
 }
 
+// A piece of a pattern placed for a reference body, carried onto another:
+// its own placement moved so that `anchor_from` lands on `anchor_to`, turned
+// by `turn` about it, and pushed out by `push` (m).
+struct CarriedPiece {
+  Eigen::Vector3d anchor_from, anchor_to, push = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
+
+  Eigen::Vector3d at(const Piece& piece, const Vec2& p) const {
+    return anchor_to + turn * (pattern_position(piece, p) - anchor_from) + push;
+  }
+};
+
+// The middle of a piece's top (m, as placed): the mean of its outline
+// points within 1 cm of the highest; a bodice or skirt hangs from there.
+Eigen::Vector3d top_middle(const Piece& piece) {
+  double top = -1e300;
+  for (const Vec2& v : piece.outline) top = std::max(top, pattern_position(piece, v).y());
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (const Vec2& v : piece.outline) {
+    const Eigen::Vector3d p = pattern_position(piece, v);
+    if (p.y() > top - kCm) sum += p, ++count;
+  }
+  return sum / count;
+}
+
+// The pattern's own placement, made for `reference`, carried onto `body`
+// part by part (BodyMap): a torso piece moves with the middle of its top, a
+// trouser leg too and turns with the leg, a sleeve turns with the arm about
+// the shoulder joint. A piece that would start within kStartGap of the body
+// moves out 1 cm at a time, away from the torso's axis or the arm's.
+PiecePlacement carried_placement(const Garment& garment, const ReferenceBody& reference,
+                                 const DrapeBody& body, const BodyCollider& collider,
+                                 std::vector<std::string>& notes) {
+  const BodyMap map(reference.landmarks, body.landmarks);
+  const std::vector<BodyPart> parts = assign_body_parts(
+      garment, [](const Piece& piece, const Vec2& p) { return pattern_position(piece, p); },
+      map.from_skeleton());
+  std::map<std::string, CarriedPiece> carried;
+  std::array<int, 3> counts{};  // torso, arms, legs
+  for (std::size_t i = 0; i < garment.pieces.size(); ++i) {
+    const Piece& piece = garment.pieces[i];
+    const BodyPart part = parts[i];
+    const bool arm = part == BodyPart::kLeftArm || part == BodyPart::kRightArm;
+    const bool leg = part == BodyPart::kLeftLeg || part == BodyPart::kRightLeg;
+    ++counts[arm ? 1 : leg ? 2 : 0];
+    CarriedPiece c;
+    if (arm) {
+      c.anchor_from = map.from_skeleton().chain(part).joints.front();
+      c.anchor_to = map.to_skeleton().chain(part).joints.front();
+    } else {
+      c.anchor_from = top_middle(piece);
+      c.anchor_to = map.torso(c.anchor_from);
+    }
+    c.turn = map.turn(part);
+    // Out from the axis the piece lies beside: the arm's, or the torso's.
+    const std::vector<Vec2> probes = probe_points(piece, 4.0);
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const Vec2& p : probes) centroid += c.at(piece, p);
+    centroid /= static_cast<double>(probes.size());
+    const BodyChain& axis = map.to_skeleton().chain(arm ? part : BodyPart::kTorso);
+    Eigen::Vector3d out = centroid - nearest_on_chain(axis, centroid).closest;
+    if (!arm) out.y() = 0.0;
+    out = out.norm() > 1e-9 ? Eigen::Vector3d(out.normalized()) : Eigen::Vector3d::UnitZ();
+    int tries = 0;
+    for (; tries < kMaxGrowth; ++tries, c.push += kCm * out) {
+      bool clear = true;
+      for (const Vec2& p : probes)
+        clear = clear && collider.signed_distance(c.at(piece, p), kStartGap) >= kStartGap;
+      if (clear) break;
+    }
+    if (tries == kMaxGrowth) {
+      throw InputError("garment '" + garment.name + "', piece '" + piece.name +
+                       "' cannot be carried onto the body: 20 cm out from its " +
+                       std::string(arm ? "arm" : "torso") + " it still meets the body");
+    }
+    if (tries > 0) {
+      notes.push_back("piece '" + piece.name + "' would have started inside the body: moved " +
+                      std::to_string(tries) + " cm out");
+    }
+    carried.emplace(piece.name, c);
+  }
+  notes.push_back("the pattern's own placement, made for " + std::string(reference.source) +
+                  ", carried onto this body part by part: " + std::to_string(counts[0]) +
+                  " piece(s) by the torso, " + std::to_string(counts[1]) + " by the arms, " +
+                  std::to_string(counts[2]) + " by the legs");
+  return [carried = std::move(carried)](const Piece& piece, const Vec2& p) {
+    return carried.at(piece.name).at(piece, p);
+  };
+}
+
 }  // namespace
 
 BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
                             const BodyCollider& collider, const PlacementSettings& settings) {
   BodyPlacement result;
-  if (settings.mode == PlacementMode::kPattern &&
-      pattern_placement_fits(garment, body, result.notes)) {
-    result.uses_pattern_placement = true;
-    result.place = [](const Piece& piece, const Vec2& p) { return pattern_position(piece, p); };
-    return result;
+  if (const auto own = own_placement_box(garment);
+      own && settings.mode == PlacementMode::kPattern) {
+    if (!garment.placed_for.empty()) {
+      result.uses_pattern_placement = true;
+      result.place = carried_placement(garment, reference_body(garment.placed_for), body,
+                                       collider, result.notes);
+      return result;
+    }
+    if (mesh_bounds(body.mesh).contains(own->center())) {
+      result.uses_pattern_placement = true;
+      result.place = [](const Piece& piece, const Vec2& p) { return pattern_position(piece, p); };
+      return result;
+    }
+    result.notes.push_back(
+        "the pattern's own 3D placement is not on this body (its centre lies outside the "
+        "body's box) and names no body it was made for; arranged by the body's landmarks "
+        "instead");
   }
   const Landmarks& lm = body.landmarks;
   const auto fail = [&](const Piece& piece, const std::string& why) {

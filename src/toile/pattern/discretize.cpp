@@ -108,8 +108,10 @@ GridNodes discretize_nodes(const Piece& piece, double h) {
       if (a == b) continue;
       for (int line = static_cast<int>(std::floor(std::min(a, b) / h));
            line <= static_cast<int>(std::ceil(std::max(a, b) / h)); ++line) {
+        // A vertex on a grid line crosses it too: counted once, by the
+        // segment it starts (at t = 0), whatever its rank.
         const double t = (line * h - a) / (b - a);
-        if (t > 0.0 && t < 1.0) associate({p + t * (q - p), s[k] + t * length, 0});
+        if (t >= 0.0 && t < 1.0) associate({p + t * (q - p), s[k] + t * length, 0});
       }
     }
   }

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <set>
 
+#include <Eigen/Geometry>
+
 #include "toile/error.hpp"
 #include "toile/geometry/polygon.hpp"
 
@@ -14,6 +16,16 @@ const Piece* Garment::find_piece(const std::string& piece_name) const {
   for (const Piece& p : pieces)
     if (p.name == piece_name) return &p;
   return nullptr;
+}
+
+std::optional<Vec3> own_position_cm(const Piece& piece, const Vec2& p) {
+  if (!piece.translation_cm) return std::nullopt;
+  const Vec3 r = piece.rotation_deg.value_or(Vec3::Zero()) * (std::numbers::pi / 180.0);
+  const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(r.z(), Vec3::UnitZ()) *
+                                    Eigen::AngleAxisd(r.y(), Vec3::UnitY()) *
+                                    Eigen::AngleAxisd(r.x(), Vec3::UnitX()))
+                                       .toRotationMatrix();
+  return Vec3(rotation * Vec3(p.x(), p.y(), 0.0) + *piece.translation_cm);
 }
 
 Piece grid_piece(const std::string& name, double spacing_cm,

@@ -62,6 +62,12 @@ struct Piece {
   friend bool operator==(const Piece&, const Piece&) = default;
 };
 
+/// Where the piece's own 3D placement puts an outline point (cm): the
+/// rotation (GarmentCode's XYZ Euler angles: extrinsic x, then y, then z, as
+/// scipy's from_euler("xyz")) applied to (p, 0), then the translation.
+/// Nothing when the piece has no translation.
+std::optional<Vec3> own_position_cm(const Piece& piece, const Vec2& p);
+
 /// One side of a seam: a span of a piece's outline.
 struct SeamSide {
   std::string piece;
@@ -93,6 +99,11 @@ struct Garment {
   std::vector<Seam> seams;
   std::vector<ConstraintPoint> constraints;
   std::string fabric;  ///< fabric preset or catalog name; empty: the default
+  /// The body the pieces' own 3D placement was made for: the name of a body
+  /// a pattern dataset places on ("garmentcode", "garment_pattern_generator";
+  /// drape/reference_bodies.hpp), carried from it onto the body being
+  /// dressed; empty when the placement is in the dressed body's own frame.
+  std::string placed_for;
 
   const Piece* find_piece(const std::string& name) const;
   friend bool operator==(const Garment&, const Garment&) = default;

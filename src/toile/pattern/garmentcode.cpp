@@ -20,6 +20,8 @@ namespace {
 using json = nlohmann::ordered_json;
 
 constexpr double kMaxCoordinateCm = 1e5;  // ±1 km: anything beyond is a unit mistake
+// A placed garment's top above this is in a frame with the feet at y = 0.
+constexpr double kFeetFrameTopCm = 75.0;
 
 struct Units {
   double cm_per_unit = 1.0;        // 100 / units_in_meter
@@ -199,6 +201,20 @@ std::string name_from_path(const std::string& name) {
   return stem;
 }
 
+// The body the panels' 3D placement was made for. GarmentCode places on
+// bodies standing with their feet at y = 0, so a garment's top (a waist, a
+// neckline) is a metre or more up; Garment-Pattern-Generator places on the
+// SMPL template with its pelvis at the origin, so the same top is within
+// 60 cm of it. Nothing when a panel has no placement.
+std::string placed_for(const std::vector<Piece>& pieces) {
+  double top = -std::numeric_limits<double>::infinity();
+  for (const Piece& piece : pieces) {
+    if (!piece.translation_cm) return {};
+    for (const Vec2& v : piece.outline) top = std::max(top, own_position_cm(piece, v)->y());
+  }
+  return top > kFeetFrameTopCm ? "garmentcode" : "garment_pattern_generator";
+}
+
 }  // namespace
 
 Pattern import_garmentcode(std::string_view text, const std::string& name) {
@@ -224,6 +240,7 @@ Pattern import_garmentcode(std::string_view text, const std::string& name) {
     imported.push_back(read_panel(panels.get(item.key(), "a panel"), item.key(), units));
   }
   for (const ImportedPanel& p : imported) garment.pieces.push_back(p.piece);
+  garment.placed_for = placed_for(garment.pieces);
 
   if (const auto stitches = pattern.find("stitches")) {
     stitches->expect(stitches->j().is_array(), "an array of stitches");

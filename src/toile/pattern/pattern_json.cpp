@@ -109,10 +109,11 @@ ConstraintPoint read_constraint(const JsonValue& v) {
 }
 
 Garment read_garment(const JsonValue& v) {
-  v.object({"name", "fabric", "pieces", "seams", "constraints"});
+  v.object({"name", "fabric", "placed_for", "pieces", "seams", "constraints"});
   Garment g;
   g.name = v.get("name", "the garment's name (a string)").string();
   if (const auto f = v.find("fabric")) g.fabric = f->string();
+  if (const auto b = v.find("placed_for")) g.placed_for = b->string();
   for (const JsonValue& p : v.get("pieces", "an array of pieces").elements("an array of pieces")) {
     g.pieces.push_back(read_piece(p));
   }
@@ -170,6 +171,7 @@ ordered_json to_json(const Garment& g) {
   ordered_json j;
   j["name"] = g.name;
   j["fabric"] = g.fabric;
+  if (!g.placed_for.empty()) j["placed_for"] = g.placed_for;
   j["pieces"] = ordered_json::array();
   for (const Piece& p : g.pieces) j["pieces"].push_back(to_json(p));
   j["seams"] = ordered_json::array();
