@@ -296,8 +296,9 @@ Runner add_drape_command(CLI::App& app) {
   const std::map<std::string, PlacementMode> placements{{"pattern", PlacementMode::kPattern},
                                                         {"auto", PlacementMode::kAuto}};
   cmd->add_option("--placement", job->placement,
-                  "pattern: keep a pattern's own 3D placement when it fits the body; auto: "
-                  "arrange by the body's landmarks")
+                  "pattern: a pattern's own 3D placement, carried from the body it was made "
+                  "for; auto: arrange by the body's landmarks (pieces with no arrangement "
+                  "from their names)")
       ->transform(CLI::CheckedTransformer(placements).description(""))
       ->default_str("pattern");
   const std::map<std::string, Integrator> solvers{{"xpbd", Integrator::kXpbd},

@@ -26,7 +26,9 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-const DrapeBody& avatar() { return test::default_avatar(); }
+const DrapeBody& avatar() {
+  return test::default_avatar();
+}
 
 // A file's own frame: its positions are scale · (rotation · p + offset) for
 // an avatar point p (m, y up, facing +z).
@@ -38,7 +40,9 @@ struct FileFrame {
 };
 
 // gtest prints a parameter by its name, not its bytes.
-void PrintTo(const FileFrame& f, std::ostream* os) { *os << f.name; }
+void PrintTo(const FileFrame& f, std::ostream* os) {
+  *os << f.name;
+}
 
 Eigen::Matrix3d rows(const V& x, const V& y, const V& z) {
   Eigen::Matrix3d m;

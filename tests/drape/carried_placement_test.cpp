@@ -21,6 +21,7 @@
 #include "toile/error.hpp"
 #include "toile/pattern/garmentcode.hpp"
 #include "toile/pattern/piece_role.hpp"
+#include "toile/pattern/sample_garments.hpp"
 
 namespace toile {
 namespace {
@@ -163,6 +164,77 @@ TEST(CarriedPlacement, KeepsAPlacementMadeForThisBodyAndRefusesUnknownBodies) {
       0.0, 1e-12);
   skirt.placed_for = "mannequin";
   EXPECT_THROW(place_on_body(skirt, avatar, collider), InputError);
+}
+
+// Pieces as placed: their mean points and tops (m).
+struct Placed {
+  V mean = V::Zero();
+  double top = -std::numeric_limits<double>::infinity();
+};
+
+Placed placed_piece(const BodyPlacement& placement, const Piece& piece) {
+  Placed out;
+  for (const Vec2& v : piece.outline) {
+    const V p = placement.place(piece, v);
+    out.mean += p;
+    out.top = std::max(out.top, p.y());
+  }
+  out.mean /= static_cast<double>(piece.outline.size());
+  return out;
+}
+
+// The T-shirt with its arrangement and constraint points taken away: its
+// pieces are arranged from their names, each said in a note: the bodice's
+// tops at the shoulders, front before and back behind the body, each
+// sleeve by its arm.
+TEST(ArrangementFromNames, PlacesATShirtThatHasNone) {
+  Garment tee = make_sample_garment("tshirt");
+  for (Piece& piece : tee.pieces) piece.arrangement.reset();
+  tee.constraints.clear();
+  const DrapeBody& avatar = test::default_avatar();
+  const BodyCollider collider(avatar.mesh);
+  const BodyPlacement placed = place_on_body(tee, avatar, collider);
+  EXPECT_EQ(placed.notes.size(), tee.pieces.size());
+  const Landmarks& l = avatar.landmarks;
+  const BodySkeleton skeleton = body_skeleton(l);
+  const double shoulders = 0.5 * (l.at("neck_shoulder_left").y() + l.at("neck_shoulder_right").y());
+  for (const Piece& piece : tee.pieces) {
+    const Placed p = placed_piece(placed, piece);
+    const PieceRole role = piece_role(piece.name);
+    if (role.sleeve) {
+      ASSERT_TRUE(role.part) << piece.name;
+      EXPECT_LT(nearest_on_chain(skeleton.chain(*role.part), p.mean).distance,
+                nearest_on_chain(skeleton.chain(BodyPart::kTorso), p.mean).distance)
+          << piece.name;
+    } else {
+      EXPECT_NEAR(p.top, shoulders, 1e-9) << piece.name;
+      EXPECT_EQ(p.mean.z() > l.at("bust").z(), piece.side == PieceSide::kFront) << piece.name;
+    }
+  }
+}
+
+// GarmentCode's jumpsuit told to ignore its own placement (auto): twelve
+// halves and sleeves, each on its own side of the body; the trouser legs'
+// tops at the waist, the bodice's at the shoulders.
+TEST(ArrangementFromNames, PutsEachHalfOfAJumpsuitOnItsSide) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const Garment js = shared_pattern("garmentcode/js_mean_all_specification.json");
+  const DrapeBody& avatar = test::default_avatar();
+  const BodyCollider collider(avatar.mesh);
+  PlacementSettings settings;
+  settings.mode = PlacementMode::kAuto;
+  const BodyPlacement placed = place_on_body(js, avatar, collider, settings);
+  EXPECT_FALSE(placed.uses_pattern_placement);
+  const Landmarks& l = avatar.landmarks;
+  for (const Piece& piece : js.pieces) {
+    const Placed p = placed_piece(placed, piece);
+    const PieceRole role = piece_role(piece.name);
+    ASSERT_TRUE(role.left_right) << piece.name;
+    EXPECT_EQ(p.mean.x() > l.at("hips").x(), *role.left_right > 0) << piece.name;
+    if (role.leg) {
+      EXPECT_NEAR(p.top, l.at("waist").y(), 1e-9) << piece.name;
+    }
+  }
 }
 
 }  // namespace

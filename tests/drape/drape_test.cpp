@@ -28,7 +28,9 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-const DrapeBody& avatar() { return test::default_avatar(); }
+const DrapeBody& avatar() {
+  return test::default_avatar();
+}
 
 const BodyCollider& avatar_collider() {
   static const BodyCollider collider(avatar().mesh);
@@ -120,10 +122,17 @@ TEST(Placement, ConstraintPointsStartAtTheirLandmarksHeight) {
 }
 
 TEST(Placement, RefusesPiecesItCannotPlace) {
+  // No arrangement, and a name that says no arm.
+  Garment tee = make_sample_garment("tshirt");
+  tee.pieces[2].arrangement.reset();
+  tee.pieces[2].name = "sleeve";
+  try {
+    place_on_body(tee, avatar(), avatar_collider());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("neither left nor right"), std::string::npos);
+  }
   Garment g = make_sample_garment("straight_skirt");
-  g.pieces[1].arrangement.reset();
-  EXPECT_THROW(place_on_body(g, avatar(), avatar_collider()), InputError);
-  g = make_sample_garment("straight_skirt");
   g.pieces[0].arrangement->landmark = "tail";
   try {
     place_on_body(g, avatar(), avatar_collider());
@@ -196,6 +205,24 @@ TEST(Drape, StraightSkirtSewsAndRestsOnTheAvatar) {
   }
   EXPECT_NEAR(top, avatar().landmarks.at("waist").y(), 0.05);
   EXPECT_LT(bottom, avatar().landmarks.at("hips").y() - 0.3);
+}
+
+// A skirt half as wide again as the hips, held by nothing, falls past them
+// and lies on the floor the body stands on, not through it.
+TEST(Drape, ClothThatFallsLiesOnTheFloor) {
+  Garment skirt = make_sample_garment("straight_skirt");
+  for (Piece& piece : skirt.pieces)
+    for (Vec2& v : piece.outline) v.x() *= 1.5;
+  skirt.constraints.clear();
+  DrapeSettings settings;
+  settings.grid_cm = 4.0;
+  const DrapeResult r = drape(skirt, avatar(), settings);
+  const double floor = mesh_bounds(avatar().mesh).min().y();
+  double bottom = 1e9;
+  for (const V& p : r.cloth.positions) bottom = std::min(bottom, p.y());
+  EXPECT_GE(bottom, floor - 1e-6);
+  EXPECT_LT(bottom, floor + 0.02);  // it reached the floor
+  EXPECT_EQ(r.report.quality.particles_below_floor, 0);
 }
 
 // A body file in centimetres with z up: simulated y up in metres, written

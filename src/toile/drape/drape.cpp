@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "toile/collide/collider.hpp"
 #include "toile/drape/fit_map.hpp"
 #include "toile/error.hpp"
 #include "toile/sim/garment_cloth.hpp"
@@ -162,6 +163,19 @@ FabricsByPiece piece_fabrics(const Garment& garment, const DrapeSettings& settin
   return FabricsByPiece(std::move(by_piece));
 }
 
+// Particles placed below the floor (a garment longer than the body's legs)
+// start on it, 1 cm up, with a note; the collider would otherwise throw
+// them up in one substep.
+void lay_on_the_floor(ClothModel& model, double floor_y, DrapeReport& report) {
+  int lifted = 0;
+  for (Eigen::Vector3d& p : model.positions) {
+    if (p.y() < floor_y + 0.01) p.y() = floor_y + 0.01, ++lifted;
+  }
+  if (lifted > 0)
+    report.notes.push_back(std::to_string(lifted) +
+                           " particle(s) were placed below the floor: they start on it");
+}
+
 }  // namespace
 
 ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
@@ -204,6 +218,12 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   DrapeReport& report = result.report;
   const BodyCollider collider(body.mesh, settings.collider);
   ClothModel model = prepare_cloth(garment, body, collider, settings, report);
+  // The floor the body stands on: a garment longer than the legs (trousers
+  // made for a taller body) lies on it, as it would in a fitting room. What
+  // was placed through it starts on it.
+  const double floor_y = mesh_bounds(body.mesh).min().y();
+  const PlaneCollider floor(floor_y);
+  lay_on_the_floor(model, floor_y, report);
   std::vector<char> on_gathered_seam = gathered_seam_particles(model, garment);
   const auto finish = [&](ClothModel cloth) {
     result.cloth = std::move(cloth);
@@ -253,7 +273,7 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   }
   SolverSettings sewing_solver = stepping;
   sewing_solver.seam_capture = settings.seam_capture;
-  const Collider* colliders[] = {&collider};
+  const Collider* colliders[] = {&collider, &floor};
   const SewingReport sewn = sew(model, sewing_fabrics, sewing_solver, sewing, colliders);
   throw_if_unstable(sewn.stop, "sewing");
   report.sewn = sewn.sewn;
@@ -279,6 +299,7 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   settle_settings.substeps = std::max(stepping.substeps, settings.settle_substeps);
   ClothSolver solver(merged.model, fabrics, settle_settings);
   solver.add_collider(collider);
+  solver.add_collider(floor);
   for (int step = 1; step <= settings.max_settle_steps; ++step) {
     throw_if_unstable(solver.step(kLoadPhase), "settling");
     report.settle_steps = step;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -15,6 +16,7 @@
 #include "toile/drape/reference_bodies.hpp"
 #include "toile/error.hpp"
 #include "toile/pattern/discretize.hpp"
+#include "toile/pattern/piece_role.hpp"
 
 namespace toile {
 namespace {
@@ -276,6 +278,198 @@ PiecePlacement carried_placement(const Garment& garment, const ReferenceBody& re
   };
 }
 
+[[noreturn]] void cannot_place(const Garment& garment, const Piece& piece, const std::string& why) {
+  throw InputError("garment '" + garment.name + "', piece '" + piece.name +
+                   "' cannot be placed on the body: " + why);
+}
+
+// A piece's arrangement: the pattern's own, or one read from the piece's
+// name (piece_role) for a piece that has none, with where its top goes.
+struct PieceArrangement {
+  Arrangement arrangement;
+  std::optional<std::string> top_at;  // the landmark whose height the piece's top takes
+  int left_right = 0;                 // a half piece: +1 on the body's left, −1 its right
+};
+
+bool has_word(const Piece& piece, std::initializer_list<std::string_view> words) {
+  for (const std::string& w : name_words(piece.name)) {
+    for (std::string_view k : words)
+      if (w.find(k) != std::string::npos) return true;
+  }
+  return false;
+}
+
+// From the piece's name, for a piece with no arrangement: a sleeve round
+// its arm from the shoulder; a skirt, trouser leg or waistband with its top
+// at the waist; a hood with its top a head above the neck; any other piece
+// a bodice with its top at the shoulders' height when the garment has
+// sleeves or its name says so, else (the front of a skirt) at the waist. A
+// left or right half lies on its half of the body.
+PieceArrangement arrangement_from_role(const Garment& garment, const Piece& piece,
+                                       std::vector<std::string>& notes) {
+  const PieceRole role = piece_role(piece.name);
+  PieceArrangement a;
+  a.arrangement.side = role.side;
+  a.left_right = role.left_right.value_or(0);
+  std::string said;
+  if (role.sleeve) {
+    if (!role.part) cannot_place(garment, piece, "a sleeve whose name says neither left nor right");
+    const bool left = *role.part == BodyPart::kLeftArm;
+    a.arrangement.landmark = left ? "shoulder_left" : "shoulder_right";
+    a.left_right = 0;
+    said = std::string("a sleeve on the ") + (left ? "left" : "right") + " arm";
+  } else {
+    const bool sleeves = std::any_of(garment.pieces.begin(), garment.pieces.end(),
+                                     [](const Piece& p) { return piece_role(p.name).sleeve; });
+    const bool lower = role.leg || has_word(piece, {"skirt", "pant", "trouser", "wb", "waistband",
+                                                    "belt", "culotte", "short"});
+    const bool bodice = has_word(piece, {"bodice", "torso", "top", "shirt", "dress", "yoke"});
+    a.arrangement.landmark = lower ? "hips" : "bust";
+    if (has_word(piece, {"hood"})) {
+      a.top_at = "head_top";
+      said = "a hood, its top at the top of the head";
+    } else if (!lower && (sleeves || bodice)) {
+      a.top_at = "neck_shoulder";
+      said = "a bodice, its top at the shoulders";
+    } else {
+      a.top_at = "waist";
+      said = std::string(role.leg ? "a trouser leg" : "a skirt or band") + ", its top at the waist";
+    }
+    if (a.left_right != 0) said += a.left_right > 0 ? ", on the left" : ", on the right";
+  }
+  said += role.side == PieceSide::kBack ? ", at the back" : ", at the front";
+  notes.push_back("piece '" + piece.name + "' has no arrangement: arranged from its name as " +
+                  said);
+  return a;
+}
+
+PieceArrangement arrangement_of(const Garment& garment, const Piece& piece,
+                                std::vector<std::string>& notes) {
+  if (piece.arrangement) return {*piece.arrangement, std::nullopt, 0};
+  return arrangement_from_role(garment, piece, notes);
+}
+
+// The height (m) of a landmark, or of a left/right pair's middle; the top
+// of the head is the neck plus its height above the shoulders, doubled.
+std::optional<double> landmark_height(const Landmarks& lm, const std::string& name) {
+  if (lm.points.contains(name)) return lm.at(name).y();
+  if (lm.points.contains(name + "_left") && lm.points.contains(name + "_right"))
+    return 0.5 * (lm.at(name + "_left").y() + lm.at(name + "_right").y());
+  if (name == "head_top") {
+    const auto neck = landmark_height(lm, "neck"), shoulder = landmark_height(lm, "shoulder");
+    if (neck && shoulder) return *neck + 2.0 * std::max(*neck - *shoulder, 0.1);
+  }
+  return std::nullopt;
+}
+
+// The garment's height on the body from its constraint points: the mean of
+// (landmark height − piece point height); nothing without any.
+std::optional<double> constraint_height(const Garment& garment, const Landmarks& lm) {
+  double sum = 0.0;
+  int count = 0;
+  for (const ConstraintPoint& c : garment.constraints) {
+    const Piece* piece = garment.find_piece(c.piece);
+    if (!piece || !piece->arrangement || arm_side(piece->arrangement->landmark)) continue;
+    if (!lm.points.contains(c.landmark)) continue;
+    sum += lm.at(c.landmark).y() - kCm * c.point_cm.y();
+    ++count;
+  }
+  if (count == 0) return std::nullopt;
+  return sum / count;
+}
+
+// Along the upper arm: from the shoulder joint (halfway from the shoulder
+// point down to the armpit) to the elbow. Not along the forearm: a body
+// whose elbows bend (MakeHuman's forearms point forward) would get a sleeve
+// round nothing, which sews shut above the arm.
+ArmWrap arm_wrap(const Garment& garment, const Piece& piece, const Arrangement& arr,
+                 const std::string& side, const Landmarks& lm, const BodyCollider& collider) {
+  const Eigen::Vector3d shoulder = lm.at("shoulder_" + side);
+  const Eigen::Vector3d joint = 0.5 * (shoulder + lm.at("armpit_" + side));
+  const Eigen::Vector3d elbow = lm.at("elbow_" + side);
+  const PieceBox box = box_of(piece);
+  ArmWrap w;
+  w.along = (elbow - joint).normalized();
+  w.origin = joint + (shoulder - joint).dot(w.along) * w.along;
+  // "Up" round the arm: the part of the vertical across the arm; the
+  // outward horizontal for an arm that hangs straight down.
+  Eigen::Vector3d reference = Eigen::Vector3d::UnitY();
+  if (std::abs(w.along.y()) > 0.95) reference = Eigen::Vector3d(side == "left" ? 1.0 : -1.0, 0, 0);
+  w.up = (reference - reference.dot(w.along) * w.along).normalized();
+  w.side = w.up.cross(w.along);
+  w.radius = kCm * (arr.wrap_radius_cm > 0 ? arr.wrap_radius_cm : 8.0);
+  w.top_y = kCm * box.y1;
+  w.centre_x = box.centre_x();
+  const std::vector<Vec2> probes = probe_points(piece, 4.0);
+  for (int tries = 0; !clears_body(w, probes, collider); ++tries) {
+    if (tries == kMaxGrowth) cannot_place(garment, piece, "no tube round the arm clears the body");
+    w.origin += kCm * w.along;  // off the armpit, down the arm,
+    w.radius += 0.5 * kCm;      // and wider, for a thick arm
+  }
+  return w;
+}
+
+// On an ellipse round the torso at the arrangement's landmark, at the
+// garment's constraint height, or with the piece's top at `top_at`, or its
+// middle at the landmark; a half piece from the centre line to its side.
+TorsoWrap torso_wrap(const Garment& garment, const Piece& piece, const PieceArrangement& a,
+                     std::optional<double> garment_dy, const Landmarks& lm,
+                     const BodyCollider& collider, const PlacementSettings& settings) {
+  const Arrangement& arr = a.arrangement;
+  const PieceBox box = box_of(piece);
+  const Eigen::Vector3d& centre = lm.at(arr.landmark);
+  double dy = centre.y() - kCm * 0.5 * (box.y0 + box.y1);
+  if (a.top_at) {
+    const auto top = landmark_height(lm, *a.top_at);
+    if (!top) cannot_place(garment, piece, "the body has no landmark '" + *a.top_at + "'");
+    dy = *top - kCm * box.y1;
+  } else if (garment_dy) {
+    dy = *garment_dy;
+  }
+  const Vec3 offset = kCm * arr.offset_cm;
+  const Eigen::Vector2d extent = torso_extent(
+      lm, centre.x(), centre.z(), kCm * box.y0 + dy + offset.y(), kCm * box.y1 + dy + offset.y());
+  const double facing = piece.side == PieceSide::kFront ? 1.0 : -1.0;
+  // A half's middle half its width from the centre line, toward its side
+  // (+x on the body's left; a back piece's +x runs to the body's right).
+  const double half_shift = 0.5 * (box.x1 - box.x0) * a.left_right * facing;
+  const std::vector<Vec2> probes = probe_points(piece, 4.0);
+  TorsoWrap w{{centre.x(), centre.z()}, nullptr, facing, dy, offset, box.centre_x() - half_shift};
+  for (int tries = 0;; ++tries) {
+    if (tries == kMaxGrowth)
+      cannot_place(garment, piece, "no wrap round the torso clears the body");
+    const Eigen::Vector2d axes =
+        extent + Eigen::Vector2d::Constant(kCm * (settings.clearance_cm + tries));
+    w.ellipse = std::make_shared<WrapEllipse>(axes.x(), axes.y());
+    if (clears_body(w, probes, collider)) return w;
+  }
+}
+
+// Every piece by the body's landmarks (issue 4, "arranged around the body").
+void arrange_by_landmarks(const Garment& garment, const DrapeBody& body,
+                          const BodyCollider& collider, const PlacementSettings& settings,
+                          BodyPlacement& result) {
+  const Landmarks& lm = body.landmarks;
+  const std::optional<double> garment_dy = constraint_height(garment, lm);
+  std::map<std::string, TorsoWrap> torso;
+  std::map<std::string, ArmWrap> arms;
+  for (const Piece& piece : garment.pieces) {
+    const PieceArrangement a = arrangement_of(garment, piece, result.notes);
+    if (!lm.points.contains(a.arrangement.landmark))
+      cannot_place(garment, piece, "the body has no landmark '" + a.arrangement.landmark + "'");
+    if (const auto side = arm_side(a.arrangement.landmark)) {
+      arms.emplace(piece.name, arm_wrap(garment, piece, a.arrangement, *side, lm, collider));
+    } else {
+      torso.emplace(piece.name, torso_wrap(garment, piece, a, garment_dy, lm, collider, settings));
+    }
+  }
+  result.place = [torso = std::move(torso), arms = std::move(arms)](
+                     const Piece& piece, const Vec2& p) -> Eigen::Vector3d {
+    if (const auto t = torso.find(piece.name); t != torso.end()) return t->second.at(p);
+    return arms.at(piece.name).at(p);
+  };
+}
+
 }  // namespace
 
 BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
@@ -285,8 +479,8 @@ BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
       own && settings.mode == PlacementMode::kPattern) {
     if (!garment.placed_for.empty()) {
       result.uses_pattern_placement = true;
-      result.place = carried_placement(garment, reference_body(garment.placed_for), body,
-                                       collider, result.notes);
+      result.place = carried_placement(garment, reference_body(garment.placed_for), body, collider,
+                                       result.notes);
       return result;
     }
     if (mesh_bounds(body.mesh).contains(own->center())) {
@@ -299,99 +493,7 @@ BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
         "body's box) and names no body it was made for; arranged by the body's landmarks "
         "instead");
   }
-  const Landmarks& lm = body.landmarks;
-  const auto fail = [&](const Piece& piece, const std::string& why) {
-    throw InputError("garment '" + garment.name + "', piece '" + piece.name +
-                     "' cannot be placed on the body: " + why);
-  };
-
-  // The garment's height on the body from its constraint points: the mean
-  // of (landmark height − piece point height).
-  std::optional<double> garment_dy;
-  {
-    double sum = 0.0;
-    int count = 0;
-    for (const ConstraintPoint& c : garment.constraints) {
-      const Piece* piece = garment.find_piece(c.piece);
-      if (!piece || !piece->arrangement || arm_side(piece->arrangement->landmark)) continue;
-      if (!lm.points.contains(c.landmark)) continue;
-      sum += lm.at(c.landmark).y() - kCm * c.point_cm.y();
-      ++count;
-    }
-    if (count > 0) garment_dy = sum / count;
-  }
-
-  std::map<std::string, TorsoWrap> torso;
-  std::map<std::string, ArmWrap> arms;
-  for (const Piece& piece : garment.pieces) {
-    if (!piece.arrangement) {
-      fail(piece, "it has no arrangement (a landmark to start next to)");
-    }
-    const Arrangement& arr = *piece.arrangement;
-    if (!lm.points.contains(arr.landmark))
-      fail(piece, "the body has no landmark '" + arr.landmark + "'");
-    const PieceBox box = box_of(piece);
-    if (const auto side = arm_side(arr.landmark)) {
-      // Along the upper arm: from the shoulder joint (halfway from the
-      // shoulder point down to the armpit) to the elbow. Not along the
-      // forearm: a body whose elbows bend (MakeHuman's forearms point
-      // forward) would get a sleeve round nothing, which sews shut above
-      // the arm.
-      const Eigen::Vector3d shoulder = lm.at("shoulder_" + *side);
-      const Eigen::Vector3d joint = 0.5 * (shoulder + lm.at("armpit_" + *side));
-      const Eigen::Vector3d elbow = lm.at("elbow_" + *side);
-      ArmWrap w;
-      w.along = (elbow - joint).normalized();
-      w.origin = joint + (shoulder - joint).dot(w.along) * w.along;
-      // "Up" round the arm: the part of the vertical across the arm; the
-      // outward horizontal for an arm that hangs straight down.
-      Eigen::Vector3d reference = Eigen::Vector3d::UnitY();
-      if (std::abs(w.along.y()) > 0.95) {
-        reference = Eigen::Vector3d(*side == "left" ? 1.0 : -1.0, 0.0, 0.0);
-      }
-      w.up = (reference - reference.dot(w.along) * w.along).normalized();
-      w.side = w.up.cross(w.along);
-      w.radius = kCm * (arr.wrap_radius_cm > 0 ? arr.wrap_radius_cm : 8.0);
-      w.top_y = kCm * box.y1;
-      w.centre_x = box.centre_x();
-      const std::vector<Vec2> probes = probe_points(piece, 4.0);
-      int tries = 0;
-      for (; tries < kMaxGrowth && !clears_body(w, probes, collider); ++tries) {
-        w.origin += kCm * w.along;  // off the armpit, down the arm,
-        w.radius += 0.5 * kCm;      // and wider, for a thick arm
-      }
-      if (tries == kMaxGrowth) fail(piece, "no tube round the arm clears the body");
-      arms.emplace(piece.name, w);
-      continue;
-    }
-    const Eigen::Vector3d& centre = lm.at(arr.landmark);
-    const double dy = garment_dy ? *garment_dy : centre.y() - kCm * 0.5 * (box.y0 + box.y1);
-    const Vec3 offset = kCm * arr.offset_cm;
-    const Eigen::Vector2d extent = torso_extent(
-        lm, centre.x(), centre.z(), kCm * box.y0 + dy + offset.y(), kCm * box.y1 + dy + offset.y());
-    const std::vector<Vec2> probes = probe_points(piece, 4.0);
-    TorsoWrap w{{centre.x(), centre.z()},
-                nullptr,
-                piece.side == PieceSide::kFront ? 1.0 : -1.0,
-                dy,
-                offset,
-                box.centre_x()};
-    int tries = 0;
-    for (; tries < kMaxGrowth; ++tries) {
-      const Eigen::Vector2d axes =
-          extent + Eigen::Vector2d::Constant(kCm * (settings.clearance_cm + tries));
-      w.ellipse = std::make_shared<WrapEllipse>(axes.x(), axes.y());
-      if (clears_body(w, probes, collider)) break;
-    }
-    if (tries == kMaxGrowth) fail(piece, "no wrap round the torso clears the body");
-    torso.emplace(piece.name, w);
-  }
-
-  result.place = [torso = std::move(torso), arms = std::move(arms)](
-                     const Piece& piece, const Vec2& p) -> Eigen::Vector3d {
-    if (const auto t = torso.find(piece.name); t != torso.end()) return t->second.at(p);
-    return arms.at(piece.name).at(p);
-  };
+  arrange_by_landmarks(garment, body, collider, settings, result);
   return result;
 }
 

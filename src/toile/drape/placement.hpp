@@ -9,8 +9,12 @@
 // point goes to its landmark's height), so the pieces hang where they will
 // be held. A wrap that would start inside the body anywhere (a sleeve at
 // the armpit, a skirt over a wide seat) is grown or slid along its limb
-// until the piece clears the body. A pattern that carries its own 3D placement (GarmentCode's panel
-// translation and rotation) keeps it when it fits the body's frame.
+// until the piece clears the body. A piece with no arrangement is arranged
+// from its name (piece_role: sleeve, trouser leg, skirt, band, bodice, hood;
+// left or right half; front or back), each decision said in a note. A
+// pattern that carries its own 3D placement (GarmentCode's panel
+// translation and rotation) keeps it on the body it was made for and is
+// carried onto any other through both bodies' landmarks (body_map.hpp).
 
 #include <string>
 #include <vector>
@@ -23,10 +27,12 @@
 namespace toile {
 
 enum class PlacementMode {
-  /// The pattern's own 3D placement when every piece has one and it lands
-  /// on the body; otherwise the arrangement.
+  /// The pattern's own 3D placement when every piece has one: carried from
+  /// the body it names (Garment::placed_for), or kept when it names none and
+  /// lands on the body; otherwise the arrangement.
   kPattern,
-  /// The arrangement by the body's landmarks, whatever the pattern carries.
+  /// The arrangement by the body's landmarks, whatever the pattern carries
+  /// (from the pieces' names where they have none).
   kAuto,
 };
 
@@ -43,8 +49,9 @@ struct BodyPlacement {
 
 /// The placement of every piece of `garment` on `body`, whose collider
 /// `collider` tells where the body is. Throws InputError naming the piece
-/// when one cannot be placed (no arrangement, no usable 3D placement, a
-/// landmark the body does not have, or no wrap that clears the body).
+/// when one cannot be placed (a sleeve whose name gives no side, a landmark
+/// the body does not have, an unknown `placed_for`, or no wrap that clears
+/// the body).
 BodyPlacement place_on_body(const Garment& garment, const DrapeBody& body,
                             const BodyCollider& collider, const PlacementSettings& settings = {});
 
