@@ -225,6 +225,56 @@ TEST(Drape, ClothThatFallsLiesOnTheFloor) {
   EXPECT_EQ(r.report.quality.particles_below_floor, 0);
 }
 
+// The sample skirt with two waist darts per piece, `width` cm across and
+// 10 cm deep, its waist widened by what they take in: narrow darts the grid
+// bridges (1.5 cm at 2 cm) and wide ones it cuts (4 cm) both drape whole,
+// every dart closed, with the verdict ok.
+Garment darted_skirt(double width) {
+  Garment g = make_sample_garment("straight_skirt");
+  for (Piece& piece : g.pieces) {
+    std::vector<Vec2>& o = piece.outline;  // hem, sides to (43.5, 58) and (6.5, 58)
+    o[3].x() += width;
+    o[4].x() -= width;
+    const std::vector<Vec2> darts{{35 + 0.5 * width, 58}, {35, 48}, {35 - 0.5 * width, 58},
+                                  {15 + 0.5 * width, 58}, {15, 48}, {15 - 0.5 * width, 58}};
+    o.insert(o.begin() + 4, darts.begin(), darts.end());
+    for (NamedEdge& e : piece.edges) {  // vertices from the old 4 on moved by 6
+      if (e.span.from >= 4) e.span.from += 6;
+      if (e.span.to >= 4) e.span.to += 6;
+    }
+  }
+  for (Seam& seam : g.seams) {
+    for (SeamSide* side : {&seam.a, &seam.b}) {
+      if (side->span.from >= 4) side->span.from += 6;
+      if (side->span.to >= 4) side->span.to += 6;
+    }
+  }
+  for (ConstraintPoint& c : g.constraints) {  // the waist's ends, held at its sides, moved out
+    if (c.point_cm.x() > 40) c.point_cm.x() += width;
+    if (c.point_cm.x() < 10) c.point_cm.x() -= width;
+  }
+  for (const char* piece : {"front", "back"}) {
+    g.seams.push_back({std::string(piece) + ".dart_1", {piece, {4, 5}}, {piece, {5, 6}}, false});
+    g.seams.push_back({std::string(piece) + ".dart_2", {piece, {7, 8}}, {piece, {8, 9}}, false});
+  }
+  return g;
+}
+
+TEST(Drape, DartsNarrowAndWideCloseWhole) {
+  for (const double width : {1.5, 4.0}) {
+    SCOPED_TRACE(width);
+    const Garment g = darted_skirt(width);
+    validate_garment(g);
+    const DrapeResult r = drape(g, avatar(), {});
+    ASSERT_TRUE(r.report.verdict.has_value());
+    EXPECT_TRUE(r.report.verdict->ok)
+        << (r.report.verdict->reasons.empty() ? "" : r.report.verdict->reasons.front());
+    EXPECT_EQ(r.report.quality.holes(), 0);
+    EXPECT_LT(r.report.quality.seam_gap_after_merge_mm, 1.0);
+    EXPECT_LT(r.report.strain_p99, 0.10);
+  }
+}
+
 // A body file in centimetres with z up: simulated y up in metres, written
 // back in the file's own axes (metres), and every output vertex of the body
 // is an input vertex scaled to metres.

@@ -3,9 +3,12 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 
 #include <gtest/gtest.h>
+
+#include "toile/geometry/polygon.hpp"
 
 namespace toile {
 namespace {
@@ -144,6 +147,88 @@ TEST(Discretize, SpanParticlesRunAlongTheEdgeAndSeamsPairEndToEnd) {
   }
   // The whole outline as one span starting at vertex 2.
   EXPECT_EQ(span_particles(ma, a, {2, 2}).size(), 60u);
+}
+
+// A 40 × 30 cm piece with a waist dart in its top edge, `width` cm across
+// at the top and 12 cm deep, its apex at (20, 18); the dart's legs are
+// edges 3 → 4 and 4 → 5 (apex 4).
+Garment darted(double width) {
+  Piece p = polygon_piece({{0, 0},
+                           {40, 0},
+                           {40, 30},
+                           {20 + 0.5 * width, 30},
+                           {20, 18},
+                           {20 - 0.5 * width, 30},
+                           {0, 30}});
+  Garment g;
+  g.name = "darted";
+  g.pieces = {p};
+  g.seams = {{"dart", {"p", {3, 4}}, {"p", {4, 5}}, false}};
+  return g;
+}
+
+TEST(Darts, AreSeamsOfTwoSpansOfOnePieceMeetingAtAVertex) {
+  const Garment g = darted(4.0);
+  const std::optional<Dart> dart = dart_of(g.pieces[0], g.seams[0]);
+  ASSERT_TRUE(dart);
+  EXPECT_EQ(dart->apex(), Vec2(20, 18));
+  EXPECT_EQ(dart->leg_a.back(), Vec2(22, 30));  // each leg from the apex outward
+  EXPECT_EQ(dart->leg_b.back(), Vec2(18, 30));
+  // Closing turns leg b (toward (−2, 12)) onto leg a (toward (2, 12)):
+  // clockwise by twice atan(2/12).
+  EXPECT_NEAR(dart->closing_angle(), -2 * std::atan(2.0 / 12.0), 1e-12);
+  // Spans that share no vertex, or lie on two pieces, are no dart.
+  EXPECT_FALSE(dart_of(g.pieces[0], Seam{"s", {"p", {0, 1}}, {"p", {2, 3}}, false}));
+  EXPECT_FALSE(dart_of(g.pieces[0], Seam{"s", {"p", {3, 4}}, {"q", {4, 5}}, false}));
+}
+
+// The grid cuts a dart where it is at least 1.5 spacings wide and bridges
+// it nearer its apex: a 4 cm dart 12 cm deep is 3 cm wide 9 cm up its legs
+// from the apex; a 1.5 cm dart is bridged all the way.
+TEST(Darts, AreCutWhereTheGridCanAndBridgedNearTheirApex) {
+  const double h = 2.0;
+  const Garment wide = darted(4.0);
+  const DartWedges w = dart_wedges(wide, wide.pieces[0], h);
+  ASSERT_EQ(w.cut.size(), 1u);
+  ASSERT_EQ(w.bridged.size(), 1u);
+  const double cut_from_y =
+      std::min_element(w.cut[0].begin(), w.cut[0].end(), [](auto& a, auto& b) {
+        return a.y() < b.y();
+      })->y();
+  EXPECT_NEAR(cut_from_y, 18 + 0.75 * 12, 0.15);
+  const Garment narrow = darted(1.5);
+  const DartWedges n = dart_wedges(narrow, narrow.pieces[0], h);
+  EXPECT_TRUE(n.cut.empty());
+  ASSERT_EQ(n.bridged.size(), 1u);
+
+  // Meshed: no triangle reaches into the cut part; the bridged part is
+  // covered, so the mesh has one boundary, the outline's (with the cut
+  // part's notch), and no hole.
+  for (const Garment* g : {&wide, &narrow}) {
+    const DartWedges wedges = dart_wedges(*g, g->pieces[0], h);
+    const PieceMesh m = discretize_piece(g->pieces[0], h, wedges);
+    for (const auto& t : m.triangles) {
+      const Vec2 c = (m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]) / 3.0;
+      for (const auto& cut : wedges.cut) EXPECT_FALSE(geometry::polygon_contains(cut, c));
+    }
+    std::map<std::pair<int, int>, int> uses;
+    for (const auto& t : m.triangles)
+      for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
+    std::size_t boundary_edges = 0;
+    for (const auto& [e, n_uses] : uses) boundary_edges += n_uses == 1;
+    EXPECT_EQ(boundary_edges, m.boundary.size());  // one loop holds every boundary edge
+    // The bridged tip is covered: a point on the dart's middle line 1 cm
+    // from its apex lies in a triangle.
+    const Vec2 tip(20, 19);
+    bool covered = false;
+    for (const auto& t : m.triangles) {
+      covered =
+          covered ||
+          geometry::polygon_contains(
+              std::vector<Vec2>{m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]}, tip);
+    }
+    EXPECT_TRUE(covered);
+  }
 }
 
 }  // namespace

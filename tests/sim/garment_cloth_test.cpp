@@ -1,9 +1,12 @@
 #include "toile/sim/garment_cloth.hpp"
 
+#include <cmath>
 #include <map>
 #include <set>
 
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 
 #include "toile/pattern/sample_garments.hpp"
 #include "toile/sim/fabric_properties.hpp"
@@ -107,6 +110,58 @@ TEST(GarmentCloth, SeamPairsJoinTheSidesThatTheSeamNames) {
   }
   EXPECT_GE(shoulder, 4);
   EXPECT_GE(shoulder + shoulder_sliders, 8);
+}
+
+// A 40 × 30 cm piece with a 2.5 cm waist dart, 12 cm deep (apex (20, 18)),
+// narrower than 1.5 grid spacings: the mesh bridges it, and each spring across the
+// wedge is as long as it is with the dart closed (its end left of the dart
+// turned about the apex onto the right leg), computed here by hand; each
+// particle of the left leg is sewn to the right leg, paired or sliding.
+TEST(GarmentCloth, ANarrowDartIsClosedByTheRestLengthsAcrossIt) {
+  Garment g;
+  g.name = "darted";
+  Piece p;
+  p.name = "p";
+  p.outline = {{0, 0}, {40, 0}, {40, 30}, {21.25, 30}, {20, 18}, {18.75, 30}, {0, 30}};
+  g.pieces = {p};
+  g.seams = {{"dart", {"p", {3, 4}}, {"p", {4, 5}}, false}};
+  const ClothModel m = garment_cloth(
+      g, 2.0, [](const Piece&, const Vec2& q) { return Eigen::Vector3d(q.x(), q.y(), 0); });
+  const Vec2 apex(20, 18);
+  const double angle = -2 * std::atan(1.25 / 12.0);  // leg b (toward x < 20) onto leg a
+  const Eigen::Rotation2D<double> close(angle);
+  const auto in_wedge = [&](const Vec2& q) { return q.y() > 18 && q.y() < 30; };  // on x = 20
+  int crossing = 0;
+  for (const Spring& s : m.springs) {
+    const Vec2 a = m.uv_cm[static_cast<std::size_t>(s.a)],
+               b = m.uv_cm[static_cast<std::size_t>(s.b)];
+    const double flat = 0.01 * (a - b).norm();
+    const bool crosses_middle = (a.x() - 20) * (b.x() - 20) < 0;
+    const Vec2 on_middle = a + (b - a) * ((20 - a.x()) / (b.x() - a.x()));
+    if (crosses_middle && in_wedge(on_middle)) {
+      ++crossing;
+      const Vec2 left = a.x() < 20 ? a : b, right = a.x() < 20 ? b : a;
+      EXPECT_NEAR(s.rest_length, 0.01 * (apex + close * (left - apex) - right).norm(), 1e-9);
+      EXPECT_LT(s.rest_length, flat);
+    } else if (!crosses_middle || on_middle.y() < 18) {
+      EXPECT_NEAR(s.rest_length, flat, 1e-12);  // beside the dart or past its apex: as cut
+    }
+  }
+  EXPECT_GT(crossing, 3);
+  // Every particle on the left leg (other than the apex) is sewn.
+  std::set<int> sewn;
+  for (const SeamPair& pair : m.seams) sewn.insert({pair.a, pair.b});
+  for (const SeamSlider& slider : m.sliders) sewn.insert(slider.particle);
+  int on_left_leg = 0;
+  for (int i = 0; i < m.particle_count(); ++i) {
+    const Vec2 q = m.uv_cm[static_cast<std::size_t>(i)];
+    const double x_on_leg = 20 - 1.25 * (q.y() - 18) / 12.0;
+    if (q.y() > 18.1 && std::abs(q.x() - x_on_leg) < 0.05) {
+      ++on_left_leg;
+      EXPECT_TRUE(sewn.contains(i)) << q.transpose();
+    }
+  }
+  EXPECT_GE(on_left_leg, 2);
 }
 
 }  // namespace

@@ -279,9 +279,11 @@ void measure_coverage(const Garment& garment, const PieceSurfaces& surfaces, dou
 
 // The particles of one side of a seam on the draped cloth, in order along
 // the seam: the corners of the piece's boundary edges (edges of one of its
-// triangles only) whose flat place lies on the side's span.
+// triangles only) whose flat place lies on the side's span; for a dart,
+// every corner there (a dart narrower than the grid is bridged by the mesh,
+// its legs inside it).
 std::vector<int> side_particles(const ClothModel& cloth, int piece, const std::vector<Vec2>& span,
-                                double tolerance_cm) {
+                                double tolerance_cm, bool boundary_only) {
   std::map<std::pair<int, int>, std::pair<int, std::array<Vec2, 2>>> edges;  // uses, uvs
   for (const Triangle& t : cloth.triangles) {
     if (t.piece != piece) continue;
@@ -315,7 +317,7 @@ std::vector<int> side_particles(const ClothModel& cloth, int piece, const std::v
   };
   std::map<int, double> share;
   for (const auto& [key, use] : edges) {
-    if (use.first != 1) continue;
+    if (boundary_only && use.first != 1) continue;
     for (int end = 0; end < 2; ++end) {
       double distance = 0.0;
       const double at = along(use.second[static_cast<std::size_t>(end)], distance);
@@ -356,10 +358,11 @@ void measure_seams(const Garment& garment, const ClothModel& cloth, double grid_
   for (const Seam& seam : garment.seams) {
     const Piece& a = *garment.find_piece(seam.a.piece);
     const Piece& b = *garment.find_piece(seam.b.piece);
-    const std::vector<int> side_a =
-        side_particles(cloth, index.at(a.name), span_points(a, seam.a.span), 0.25 * grid_cm);
-    const std::vector<int> side_b =
-        side_particles(cloth, index.at(b.name), span_points(b, seam.b.span), 0.25 * grid_cm);
+    const bool boundary_only = !dart_of(a, seam);
+    const std::vector<int> side_a = side_particles(
+        cloth, index.at(a.name), span_points(a, seam.a.span), 0.25 * grid_cm, boundary_only);
+    const std::vector<int> side_b = side_particles(
+        cloth, index.at(b.name), span_points(b, seam.b.span), 0.25 * grid_cm, boundary_only);
     if (side_a.empty() || side_b.empty()) continue;  // an uncovered piece: a hole
     std::map<int, double> own;  // each particle's distance to the other side's line
     for (const int p : side_a) own[p] = distance_to_line(cloth, p, side_b);

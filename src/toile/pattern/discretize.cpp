@@ -4,6 +4,7 @@
 #include "toile/geometry/polygon.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -16,6 +17,22 @@ namespace {
 bool within(const std::vector<Vec2>* outline, const Vec2& p, double slack) {
   return !outline || geometry::polygon_contains(*outline, p) ||
          geometry::polygon_outline_distance(*outline, p) <= slack;
+}
+
+// Whether a triangle reaches into one of the openings by more than
+// `depth`: its centre or a point a quarter, half or three quarters along an
+// edge lies inside one, that far from its outline.
+bool reaches_into(const std::vector<std::vector<Vec2>>& openings, const std::array<Vec2, 3>& t,
+                  double depth) {
+  std::vector<Vec2> samples{(t[0] + t[1] + t[2]) / 3.0};
+  for (std::size_t k = 0; k < 3; ++k)
+    for (const double f : {0.25, 0.5, 0.75}) samples.push_back(t[k] + f * (t[(k + 1) % 3] - t[k]));
+  for (const std::vector<Vec2>& opening : openings)
+    for (const Vec2& p : samples)
+      if (geometry::polygon_contains(opening, p) &&
+          geometry::polygon_outline_distance(opening, p) > depth)
+        return true;
+  return false;
 }
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
@@ -132,7 +149,8 @@ GridNodes discretize_nodes(const Piece& piece, double h) {
   return nodes;
 }
 
-PieceMesh build_grid_mesh(const GridNodes& nodes, double h, const std::vector<Vec2>* outline) {
+PieceMesh build_grid_mesh(const GridNodes& nodes, double h, const std::vector<Vec2>* outline,
+                          const DartWedges& wedges) {
   // A quarter spacing of slack: boundary cells whose nodes moved onto a curved
   // outline stay, and a mesh rebuilt from .cloth spans (which has no outline)
   // is the same; notches and darts narrower than that are bridged.
@@ -163,7 +181,12 @@ PieceMesh build_grid_mesh(const GridNodes& nodes, double h, const std::vector<Ve
     // (across a concave corner), it would leave that corner's node inside
     // the mesh instead of on its boundary, where its seam sews.
     const double allowed = on_outline(a) && on_outline(b) && on_outline(c) ? 0.0 : slack;
-    if (!within(outline, (pos(a) + pos(b) + pos(c)) / 3.0, allowed)) return;
+    const Vec2 centre = (pos(a) + pos(b) + pos(c)) / 3.0;
+    const bool bridged =
+        std::any_of(wedges.bridged.begin(), wedges.bridged.end(),
+                    [&](const auto& w) { return geometry::polygon_contains(w, centre); });
+    if (!bridged && !within(outline, centre, allowed)) return;
+    if (reaches_into(wedges.cut, {pos(a), pos(b), pos(c)}, 0.05 * h)) return;
     triangles.push_back({a, b, c});
   };
   std::set<std::pair<int, int>> cells;
@@ -217,6 +240,7 @@ PieceMesh build_grid_mesh(const GridNodes& nodes, double h, const std::vector<Ve
     const int ra = remap[static_cast<std::size_t>(a)], rb = remap[static_cast<std::size_t>(b)];
     if (ra < 0 || rb < 0) return;
     if (!within(outline, 0.5 * (pos(a) + pos(b)), slack)) return;
+    if (reaches_into(wedges.cut, {pos(a), 0.5 * (pos(a) + pos(b)), pos(b)}, 0.05 * h)) return;
     mesh.springs.push_back({ra, rb, kind});
   };
   for (const auto& [key, node] : nodes) {
@@ -268,8 +292,8 @@ PieceMesh build_grid_mesh(const GridNodes& nodes, double h, const std::vector<Ve
   return mesh;
 }
 
-PieceMesh discretize_piece(const Piece& piece, double grid_cm) {
-  return build_grid_mesh(discretize_nodes(piece, grid_cm), grid_cm, &piece.outline);
+PieceMesh discretize_piece(const Piece& piece, double grid_cm, const DartWedges& wedges) {
+  return build_grid_mesh(discretize_nodes(piece, grid_cm), grid_cm, &piece.outline, wedges);
 }
 
 std::vector<int> span_particles(const PieceMesh& mesh, const Piece& piece, OutlineSpan span) {

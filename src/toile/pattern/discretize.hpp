@@ -69,13 +69,19 @@ GridNodes discretize_nodes(const Piece& piece, double grid_cm);
 /// 4 nodes (4: split along the shorter diagonal), dropping any with less than
 /// 1% of a half cell of area or turned over. With `outline`, springs and
 /// triangles whose midpoint lies outside it by more than a quarter of the
-/// spacing are left out (so notches are not bridged). Particles in no
+/// spacing are left out (so notches are not bridged), but for triangles
+/// centred in one of `wedges.bridged`; a spring or triangle reaching into
+/// one of `wedges.cut` (more than a twentieth of the spacing inside it, at
+/// a triangle's centre or a quarter, half or three quarters along an edge)
+/// too, so a dart narrower than the slack is still cut. Particles in no
 /// triangle are dropped.
 PieceMesh build_grid_mesh(const GridNodes& nodes, double grid_cm,
-                          const std::vector<Vec2>* outline = nullptr);
+                          const std::vector<Vec2>* outline = nullptr,
+                          const DartWedges& wedges = {});
 
-/// discretize_nodes() then build_grid_mesh().
-PieceMesh discretize_piece(const Piece& piece, double grid_cm);
+/// discretize_nodes() then build_grid_mesh(), with the darts' wedges
+/// (dart_wedges).
+PieceMesh discretize_piece(const Piece& piece, double grid_cm, const DartWedges& wedges = {});
 
 /// The particles on a span of the piece's outline, ordered from the span's
 /// start to its end (by outline parameter), both ends included where the

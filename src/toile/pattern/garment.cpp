@@ -21,10 +21,10 @@ const Piece* Garment::find_piece(const std::string& piece_name) const {
 std::optional<Vec3> own_position_cm(const Piece& piece, const Vec2& p) {
   if (!piece.translation_cm) return std::nullopt;
   const Vec3 r = piece.rotation_deg.value_or(Vec3::Zero()) * (std::numbers::pi / 180.0);
-  const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(r.z(), Vec3::UnitZ()) *
-                                    Eigen::AngleAxisd(r.y(), Vec3::UnitY()) *
-                                    Eigen::AngleAxisd(r.x(), Vec3::UnitX()))
-                                       .toRotationMatrix();
+  const Eigen::Matrix3d rotation =
+      (Eigen::AngleAxisd(r.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(r.y(), Vec3::UnitY()) *
+       Eigen::AngleAxisd(r.x(), Vec3::UnitX()))
+          .toRotationMatrix();
   return Vec3(rotation * Vec3(p.x(), p.y(), 0.0) + *piece.translation_cm);
 }
 
@@ -62,6 +62,101 @@ std::vector<Vec2> span_points(const Piece& piece, OutlineSpan span) {
     pts.push_back(piece.outline[static_cast<std::size_t>(i)]);
   } while (i != span.to);
   return pts;
+}
+
+std::vector<Vec2> Dart::wedge() const {
+  std::vector<Vec2> w = leg_a;
+  w.insert(w.end(), leg_b.rbegin(), leg_b.rend() - 1);
+  return w;
+}
+
+double Dart::closing_angle() const {
+  const Vec2 a = leg_a.back() - apex(), b = leg_b.back() - apex();
+  return std::atan2(b.x() * a.y() - b.y() * a.x(), b.dot(a));
+}
+
+std::optional<Dart> dart_of(const Piece& piece, const Seam& seam) {
+  if (seam.a.piece != piece.name || seam.b.piece != piece.name) return std::nullopt;
+  const OutlineSpan a = seam.a.span, b = seam.b.span;
+  if (a.from == a.to || b.from == b.to) return std::nullopt;  // a whole outline
+  Dart dart{span_points(piece, a), span_points(piece, b)};
+  // Each leg from the apex outward.
+  if (a.to == b.from || a.to == b.to) std::reverse(dart.leg_a.begin(), dart.leg_a.end());
+  if (a.to == b.to || a.from == b.to) std::reverse(dart.leg_b.begin(), dart.leg_b.end());
+  if (!(a.to == b.from || a.to == b.to || a.from == b.to || a.from == b.from)) return std::nullopt;
+  if (dart.leg_a.back() == dart.apex() || dart.leg_b.back() == dart.apex()) return std::nullopt;
+  return dart;
+}
+
+namespace {
+
+// The point at arc length s (cm) along a polyline, clamped to its end.
+Vec2 point_along(const std::vector<Vec2>& line, double s) {
+  for (std::size_t k = 0; k + 1 < line.size(); ++k) {
+    const double d = (line[k + 1] - line[k]).norm();
+    if (s <= d) return line[k] + (d > 0 ? s / d : 0.0) * (line[k + 1] - line[k]);
+    s -= d;
+  }
+  return line.back();
+}
+
+double polyline_length(const std::vector<Vec2>& line) {
+  double length = 0;
+  for (std::size_t k = 1; k < line.size(); ++k) length += (line[k] - line[k - 1]).norm();
+  return length;
+}
+
+// A leg's points beyond arc length s, starting with the point at s.
+std::vector<Vec2> beyond(const std::vector<Vec2>& line, double s) {
+  std::vector<Vec2> out{point_along(line, s)};
+  double at = 0;
+  for (std::size_t k = 1; k < line.size(); ++k) {
+    at += (line[k] - line[k - 1]).norm();
+    if (at > s) out.push_back(line[k]);
+  }
+  return out;
+}
+
+// A leg's points up to arc length s, ending with the point at s.
+std::vector<Vec2> up_to(const std::vector<Vec2>& line, double s) {
+  std::vector<Vec2> out{line.front()};
+  double at = 0;
+  for (std::size_t k = 1; k < line.size(); ++k) {
+    at += (line[k] - line[k - 1]).norm();
+    if (at >= s) break;
+    out.push_back(line[k]);
+  }
+  out.push_back(point_along(line, s));
+  return out;
+}
+
+}  // namespace
+
+DartWedges dart_wedges(const Garment& garment, const Piece& piece, double grid_cm) {
+  DartWedges wedges;
+  for (const Seam& seam : garment.seams) {
+    const std::optional<Dart> dart = dart_of(piece, seam);
+    if (!dart) continue;
+    const double length = std::min(polyline_length(dart->leg_a), polyline_length(dart->leg_b));
+    const double step = 0.1 * grid_cm;
+    double s = step;
+    while (s < length &&
+           (point_along(dart->leg_a, s) - point_along(dart->leg_b, s)).norm() < 1.5 * grid_cm)
+      s += step;
+    if (s >= length) {
+      wedges.bridged.push_back(dart->wedge());
+      continue;
+    }
+    std::vector<Vec2> cut = beyond(dart->leg_a, s);
+    const std::vector<Vec2> b = beyond(dart->leg_b, s);
+    cut.insert(cut.end(), b.rbegin(), b.rend());
+    wedges.cut.push_back(std::move(cut));
+    std::vector<Vec2> tip = up_to(dart->leg_a, s);
+    const std::vector<Vec2> tip_b = up_to(dart->leg_b, s);
+    tip.insert(tip.end(), tip_b.rbegin(), tip_b.rend() - 1);
+    wedges.bridged.push_back(std::move(tip));
+  }
+  return wedges;
 }
 
 double span_length(const Piece& piece, OutlineSpan span) {

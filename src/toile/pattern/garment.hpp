@@ -134,6 +134,33 @@ double span_length(const Piece& piece, OutlineSpan span);
 /// Signed area of an outline (cm², positive counter-clockwise).
 double outline_area(const std::vector<Vec2>& outline);
 
+/// A dart: a seam sewing two spans of one piece that meet at a vertex, its
+/// apex, so that sewn the wedge between them closes.
+struct Dart {
+  std::vector<Vec2> leg_a, leg_b;  ///< each leg's points from the apex outward (cm)
+  const Vec2& apex() const { return leg_a.front(); }
+  /// The wedge's outline: out along leg a, back along leg b.
+  std::vector<Vec2> wedge() const;
+  /// The rotation about the apex (radians, counter-clockwise positive) that
+  /// lays leg b's far end onto leg a's direction: the dart closed.
+  double closing_angle() const;
+};
+
+/// The seam as a dart when its sides are spans of one piece sharing one end
+/// vertex (as the two legs of a waist dart meet at its point); nothing for
+/// any other seam.
+std::optional<Dart> dart_of(const Piece& piece, const Seam& seam);
+
+/// The wedges of a piece's darts as a grid of some spacing meshes them: cut
+/// from where a wedge is 1.5 spacings wide to its base, and bridged nearer
+/// its apex, where the grid cannot give each leg its own particles (the mesh
+/// is continuous there and closes the dart by its springs' rest lengths:
+/// close_darts_across_the_mesh, src/toile/sim/garment_cloth.cpp).
+struct DartWedges {
+  std::vector<std::vector<Vec2>> cut, bridged;
+};
+DartWedges dart_wedges(const Garment& garment, const Piece& piece, double grid_cm);
+
 /// A gather sews a longer edge onto a shorter one; no garment gathers more
 /// than this (longer over shorter): a seam beyond it joins the wrong edges.
 inline constexpr double kMaxGatherRatio = 4.0;
