@@ -1,10 +1,13 @@
 #include "studio/pattern_edits.hpp"
 
 #include "toile/error.hpp"
+#include "toile/pattern/piece_role.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
+#include <tuple>
 
 #include <Eigen/Geometry>
 
@@ -21,6 +24,10 @@ int piece_index(const Garment& g, const std::string& name) {
 
 void move_piece(Garment& garment, int index, const Vec2& delta_cm) {
   Piece& p = garment.pieces.at(static_cast<std::size_t>(index));
+  // Its own 3D placement puts outline point q at R·q + t: t − R·delta keeps
+  // every point where it was in 3D.
+  if (p.translation_cm)
+    *p.translation_cm -= *own_position_cm(p, delta_cm) - *own_position_cm(p, Vec2::Zero());
   for (Vec2& v : p.outline) v += delta_cm;
   for (ConstraintPoint& c : garment.constraints)
     if (c.piece == p.name) c.point_cm += delta_cm;
@@ -82,6 +89,15 @@ int duplicate_piece(Garment& garment, int index) {
   return static_cast<int>(garment.pieces.size()) - 1;
 }
 
+PatternRow pattern_row(const Garment& garment, const Piece& piece) {
+  const PieceRole role = piece_role(piece.name);
+  if (role.sleeve || role.band) return PatternRow::kOthers;
+  double largest = 0.0;
+  for (const Piece& p : garment.pieces) largest = std::max(largest, outline_area(p.outline));
+  if (outline_area(piece.outline) < 0.2 * largest) return PatternRow::kOthers;
+  return piece.side == PieceSide::kBack ? PatternRow::kBack : PatternRow::kFront;
+}
+
 void lay_out_pieces(Garment& garment, double gap_cm) {
   std::vector<Eigen::AlignedBox2d> boxes;
   bool overlap = false;
@@ -92,11 +108,37 @@ void lay_out_pieces(Garment& garment, double gap_cm) {
     boxes.push_back(box);
   }
   if (!overlap) return;
-  double x = 0.0;
-  for (std::size_t i = 0; i < garment.pieces.size(); ++i) {
-    if (garment.pieces[i].translation_cm) continue;
-    move_piece(garment, static_cast<int>(i), Vec2(x - boxes[i].min().x(), -boxes[i].min().y()));
-    x += boxes[i].sizes().x() + gap_cm;
+  // Each row, its pieces' tops level, in the order the pieces lie on the
+  // body seen from the side they face: a front row from the body's right
+  // (+x, its left, is on the viewer's right), a back row from its left; by
+  // their own 3D placement where they have one, else by their name's side.
+  const auto across = [&](std::size_t i) {
+    const Piece& p = garment.pieces[i];
+    const double x = p.translation_cm ? own_position_cm(p, boxes[i].center())->x()
+                                      : piece_role(p.name).left_right.value_or(0);
+    return p.side == PieceSide::kBack ? -x : x;
+  };
+  std::array<std::vector<std::size_t>, 3> rows;
+  for (std::size_t i = 0; i < garment.pieces.size(); ++i)
+    rows[static_cast<std::size_t>(pattern_row(garment, garment.pieces[i]))].push_back(i);
+  double top = 0.0;  // the rows run downward from y = 0, front first
+  for (std::vector<std::size_t>& row : rows) {
+    // Bodices before trouser legs, fronts before backs (in the last row),
+    // then round the body.
+    const auto key = [&](std::size_t i) {
+      const Piece& p = garment.pieces[i];
+      return std::tuple(piece_role(p.name).leg, p.side == PieceSide::kBack, across(i));
+    };
+    std::stable_sort(row.begin(), row.end(),
+                     [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+    double height = 0.0, x = 0.0;
+    for (const std::size_t i : row) height = std::max(height, boxes[i].sizes().y());
+    for (const std::size_t i : row) {
+      move_piece(garment, static_cast<int>(i),
+                 Vec2(x - boxes[i].min().x(), top - boxes[i].max().y()));
+      x += boxes[i].sizes().x() + gap_cm;
+    }
+    if (!row.empty()) top -= height + gap_cm;
   }
 }
 

@@ -11,7 +11,9 @@
 
 namespace toile::studio {
 
-/// Moves piece `index` by `delta_cm` (its outline, pins with it).
+/// Moves piece `index` by `delta_cm` on the board (its outline, pins with
+/// it); a piece with its own 3D placement keeps it (its translation takes
+/// the move back), so moving pieces about is layout only.
 void move_piece(Garment& garment, int index, const Vec2& delta_cm);
 
 /// Mirrors piece `index` left to right about its bounding box's centre. The
@@ -23,10 +25,18 @@ void mirror_piece(Garment& garment, int index);
 /// taken), placed to its right; seams are not copied. Returns its index.
 int duplicate_piece(Garment& garment, int index);
 
-/// Lays pieces that overlap on the board out side by side, left to right,
-/// `gap_cm` apart (a sample's front and back are drafted on one spot).
-/// Pieces with a 3D placement of their own (GarmentCode's) are left alone,
-/// as it is relative to their outline.
+/// The board's rows: front pieces, back pieces, then sleeves, bands and
+/// small pieces (under a fifth of the largest's area).
+enum class PatternRow { kFront, kBack, kOthers };
+PatternRow pattern_row(const Garment& garment, const Piece& piece);
+
+/// When any two pieces' boxes overlap on the board (a sample's front and
+/// back are drafted on one spot, a GarmentCode panel's outline is round its
+/// own origin), lays every piece out side by side, `gap_cm` apart, without
+/// overlaps: one row per PatternRow, from the top down, each in the order
+/// the pieces lie round the body. A board without overlaps (a layout the
+/// user made and saved) is kept as it is. 3D placements are kept
+/// (move_piece).
 void lay_out_pieces(Garment& garment, double gap_cm = 8.0);
 
 /// Removes piece `index` with its seams and pins.

@@ -1,10 +1,12 @@
 // The studio's GUI-free logic: document edits, mesh drags with falloff and
 // fold-over refusal, the preview renderer, GrabCut snapping, the recovery
-// store and the fabric window's source-plane image.
+// store, the fabric window's source-plane image and the pattern board's
+// layout.
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <unistd.h>
 
@@ -14,6 +16,7 @@
 #include "studio/document_edits.hpp"
 #include "studio/fabric_window.hpp"
 #include "studio/mesh_edit.hpp"
+#include "studio/pattern_edits.hpp"
 #include "studio/piece_fabrics.hpp"
 #include "studio/preview.hpp"
 #include "studio/recovery.hpp"
@@ -22,6 +25,8 @@
 #include "toile/error.hpp"
 #include "toile/mapping/procedural_fabric.hpp"
 #include "toile/mapping/sample_scene.hpp"
+#include "toile/pattern/garmentcode.hpp"
+#include "toile/pattern/sample_garments.hpp"
 #include "toile/sim/fabric_properties.hpp"
 
 namespace fs = std::filesystem;
@@ -279,6 +284,64 @@ TEST(FabricWindow, SourcePlaneShowsTheFabricThroughThePlacement) {
   EXPECT_LT(dist(50, 3, 50, 23), 12);   // period 20 px
   r.color = cv::Vec3b(10, 20, 30);
   EXPECT_EQ(source_plane_image(r, &stripes, 1.0).at<cv::Vec3b>(5, 5), cv::Vec3b(10, 20, 30));
+}
+
+Eigen::AlignedBox2d board_box(const Piece& piece) {
+  Eigen::AlignedBox2d box;
+  for (const Vec2& v : piece.outline) box.extend(v);
+  return box;
+}
+
+// GarmentCode's jumpsuit, its twelve panels each drawn round its own
+// origin, laid out: no two pieces overlap; the front row above the back
+// row above the sleeves; each row in the order its pieces lie round the
+// body; and every outline point still goes to the same place in 3D.
+TEST(PatternLayout, PutsImportedPiecesSideBySideInRowsKeepingTheir3DPlacement) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  Garment g =
+      load_garmentcode(test::shared_data() / "patterns/garmentcode/js_mean_all_specification.json")
+          .garments.front();
+  std::vector<std::vector<Vec3>> placed;
+  for (const Piece& p : g.pieces) {
+    placed.emplace_back();
+    for (const Vec2& v : p.outline) placed.back().push_back(*own_position_cm(p, v));
+  }
+  lay_out_pieces(g);
+  for (std::size_t i = 0; i < g.pieces.size(); ++i) {
+    for (std::size_t k = 0; k < g.pieces[i].outline.size(); ++k)
+      EXPECT_NEAR((*own_position_cm(g.pieces[i], g.pieces[i].outline[k]) - placed[i][k]).norm(),
+                  0.0, 1e-9);
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_FALSE(board_box(g.pieces[i]).intersects(board_box(g.pieces[j])))
+          << g.pieces[i].name << " on " << g.pieces[j].name;
+  }
+  std::map<PatternRow, Eigen::AlignedBox2d> rows;
+  for (const Piece& p : g.pieces) rows[pattern_row(g, p)].extend(board_box(p));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_GT(rows[PatternRow::kFront].min().y(), rows[PatternRow::kBack].max().y());
+  EXPECT_GT(rows[PatternRow::kBack].min().y(), rows[PatternRow::kOthers].max().y());
+  EXPECT_EQ(pattern_row(g, *g.find_piece("left_sleeve_f")), PatternRow::kOthers);
+  // The front row from the body's right: right_ftorso left of left_ftorso.
+  EXPECT_LT(board_box(*g.find_piece("right_ftorso")).max().x(),
+            board_box(*g.find_piece("left_ftorso")).min().x());
+  // Laid out, the board has no overlap: laying out again keeps it.
+  const Garment laid = g;
+  lay_out_pieces(g);
+  EXPECT_EQ(g, laid);
+}
+
+// The samples are drafted on one spot: laid out, they no longer overlap,
+// and their pins move with their pieces.
+TEST(PatternLayout, SeparatesTheSamplesPiecesAndMovesTheirPins) {
+  Garment g = make_sample_garment("tshirt");
+  const Vec2 pin = g.constraints.front().point_cm;
+  const Vec2 corner = g.find_piece(g.constraints.front().piece)->outline.front();
+  lay_out_pieces(g);
+  for (std::size_t i = 0; i < g.pieces.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_FALSE(board_box(g.pieces[i]).intersects(board_box(g.pieces[j])));
+  const Vec2 moved = g.find_piece(g.constraints.front().piece)->outline.front() - corner;
+  EXPECT_NEAR((g.constraints.front().point_cm - (pin + moved)).norm(), 0.0, 1e-12);
 }
 
 }  // namespace
