@@ -1,5 +1,5 @@
 # The README's two commands: `make demo` and `make test`.
-.PHONY: demo test studio setup build release asan fuzz bench format clean
+.PHONY: demo test studio setup build release asan fuzz bench gallery format clean
 
 setup:
 	@bash scripts/setup-debian
@@ -45,6 +45,11 @@ fuzz: asan
 
 bench: release
 	@bash scripts/run-benchmarks
+
+# Every dataset pattern and sample draped on every body: contact sheets in
+# docs/images/gallery/ and docs/gallery.md (bench/gallery.cpp; minutes).
+gallery: release
+	@./build/release/bench/drape_gallery docs
 
 format:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
