@@ -4,7 +4,8 @@
 // rest, where a garment belongs (not a heap on the head), and with the
 // 99th-percentile strain below 10% (they measure 0.01–0.08: docs/benchmarks.md,
 // "Draping"), with the verdict ok (issue 15). Slow (a dozen whole drapes):
-// labelled `slow`, run by the dev build only.
+// labelled `slow`, run by the dev build only. Also whole drapes of garments
+// made for a failure mode: a skirt that falls to the floor, darted skirts.
 
 #include <gtest/gtest.h>
 
@@ -14,9 +15,11 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "toile/avatar/avatar.hpp"
 #include "toile/drape/drape.hpp"
+#include "toile/mesh/triangle_mesh.hpp"
 #include "toile/pattern/sample_garments.hpp"
 
 namespace toile {
@@ -97,6 +100,76 @@ TEST(DrapeExplicit, GetsTheSubstepsItNeeds) {
   EXPECT_TRUE(r.report.at_rest);
   EXPECT_EQ(r.report.penetrating_particles, 0);
   EXPECT_LT(r.report.strain_p99, 0.10);
+}
+
+// Whole drapes of garments made for a failure mode (issue 15), slow like the
+// matrix: kept out of the sanitizer pass.
+// A skirt half as wide again as the hips, held by nothing, falls past them
+// and lies on the floor the body stands on, not through it.
+TEST(Drape, ClothThatFallsLiesOnTheFloor) {
+  Garment skirt = make_sample_garment("straight_skirt");
+  for (Piece& piece : skirt.pieces)
+    for (Vec2& v : piece.outline) v.x() *= 1.5;
+  skirt.constraints.clear();
+  DrapeSettings settings;
+  settings.grid_cm = 4.0;
+  const DrapeResult r = drape(skirt, body("avatar"), settings);
+  const double floor = mesh_bounds(body("avatar").mesh).min().y();
+  double bottom = 1e9;
+  for (const Eigen::Vector3d& p : r.cloth.positions) bottom = std::min(bottom, p.y());
+  EXPECT_GE(bottom, floor - 1e-6);
+  EXPECT_LT(bottom, floor + 0.02);  // it reached the floor
+  EXPECT_EQ(r.report.quality.particles_below_floor, 0);
+}
+
+// The sample skirt with two waist darts per piece, `width` cm across and
+// 10 cm deep, its waist widened by what they take in: narrow darts the grid
+// bridges (1.5 cm at 2 cm) and wide ones it cuts (4 cm) both drape whole,
+// every dart closed, with the verdict ok.
+Garment darted_skirt(double width) {
+  Garment g = make_sample_garment("straight_skirt");
+  for (Piece& piece : g.pieces) {
+    std::vector<Vec2>& o = piece.outline;  // hem, sides to (43.5, 58) and (6.5, 58)
+    o[3].x() += width;
+    o[4].x() -= width;
+    const std::vector<Vec2> darts{{35 + 0.5 * width, 58}, {35, 48}, {35 - 0.5 * width, 58},
+                                  {15 + 0.5 * width, 58}, {15, 48}, {15 - 0.5 * width, 58}};
+    o.insert(o.begin() + 4, darts.begin(), darts.end());
+    for (NamedEdge& e : piece.edges) {  // vertices from the old 4 on moved by 6
+      if (e.span.from >= 4) e.span.from += 6;
+      if (e.span.to >= 4) e.span.to += 6;
+    }
+  }
+  for (Seam& seam : g.seams) {
+    for (SeamSide* side : {&seam.a, &seam.b}) {
+      if (side->span.from >= 4) side->span.from += 6;
+      if (side->span.to >= 4) side->span.to += 6;
+    }
+  }
+  for (ConstraintPoint& c : g.constraints) {  // the waist's ends, held at its sides, moved out
+    if (c.point_cm.x() > 40) c.point_cm.x() += width;
+    if (c.point_cm.x() < 10) c.point_cm.x() -= width;
+  }
+  for (const char* piece : {"front", "back"}) {
+    g.seams.push_back({std::string(piece) + ".dart_1", {piece, {4, 5}}, {piece, {5, 6}}, false});
+    g.seams.push_back({std::string(piece) + ".dart_2", {piece, {7, 8}}, {piece, {8, 9}}, false});
+  }
+  return g;
+}
+
+TEST(Drape, DartsNarrowAndWideCloseWhole) {
+  for (const double width : {1.5, 4.0}) {
+    SCOPED_TRACE(width);
+    const Garment g = darted_skirt(width);
+    validate_garment(g);
+    const DrapeResult r = drape(g, body("avatar"), {});
+    ASSERT_TRUE(r.report.verdict.has_value());
+    EXPECT_TRUE(r.report.verdict->ok)
+        << (r.report.verdict->reasons.empty() ? "" : r.report.verdict->reasons.front());
+    EXPECT_EQ(r.report.quality.holes(), 0);
+    EXPECT_LT(r.report.quality.seam_gap_after_merge_mm, 1.0);
+    EXPECT_LT(r.report.strain_p99, 0.10);
+  }
 }
 
 }  // namespace
