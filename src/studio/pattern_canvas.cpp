@@ -205,7 +205,7 @@ void PatternCanvas::paintEvent(QPaintEvent*) {
     if (!pa || !pb) continue;
     const std::vector<Vec2> a = span_points(*pa, s.a.span), b = span_points(*pb, s.b.span);
     const SeamCheck check = check_seam(*garment_, s);
-    const bool bad = check.mismatch_cm() > kSeamMismatchCm;
+    const bool bad = seam_refused(check);
     const QColor c = bad ? theme::kError : seam_colour(static_cast<int>(i));
     p.setPen(QPen(c, 3.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     for (const auto* side : {&a, &b}) {
@@ -499,10 +499,12 @@ void PatternCanvas::sew_click(const QPointF& view) {
   sew_first_.reset();
   garment_->seams.push_back(seam);
   const SeamCheck c = check_seam(*garment_, seam);
-  emit message(c.mismatch_cm() > kSeamMismatchCm ? tr("Sewn, but the sides differ: %1 and %2 cm")
-                                                       .arg(c.length_a_cm, 0, 'f', 1)
-                                                       .arg(c.length_b_cm, 0, 'f', 1)
-                                                 : tr("Sewn: %1 cm").arg(c.length_a_cm, 0, 'f', 1));
+  const std::string fit = seam_fit(c);
+  emit message(fit.empty() ? tr("Sewn: %1 cm").arg(c.length_a_cm, 0, 'f', 1)
+                           : tr("Sewn: %1 cm to %2 cm, %3")
+                                 .arg(c.length_a_cm, 0, 'f', 1)
+                                 .arg(c.length_b_cm, 0, 'f', 1)
+                                 .arg(QString::fromStdString(fit)));
   emit edited(tr("Sew"));
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The pattern workspace's drawing board: a grid of a chosen spacing (cm,
 // y up as patterns are authored) with the garment's pieces, their grain,
-// seams (each side drawn with its direction; mismatched lengths in red)
+// seams (each side drawn with its direction; sides no gather could join in
+// red)
 // and pins. Tools: select and move pieces; draw a piece by clicking grid
 // points in turn (the paper's method, paper-notes §3.1), closed by clicking
 // the first point again or Enter (with Shift a point goes where clicked,

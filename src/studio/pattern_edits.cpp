@@ -7,6 +7,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <tuple>
 
 #include <Eigen/Geometry>
@@ -140,6 +141,25 @@ void lay_out_pieces(Garment& garment, double gap_cm) {
     }
     if (!row.empty()) top -= height + gap_cm;
   }
+}
+
+std::string seam_fit(const SeamCheck& check) {
+  char text[96];
+  if (seam_refused(check)) {
+    std::snprintf(text, sizeof text, "\u26a0 %.1f:1, more than any gather (%.0f:1)",
+                  check.gather_ratio(), kMaxGatherRatio);
+  } else if (check.gathered()) {
+    std::snprintf(text, sizeof text, "gathered %.2f:1", check.gather_ratio());
+  } else if (check.mismatch_cm() > kSeamMismatchCm) {
+    std::snprintf(text, sizeof text, "eased %.1f cm", check.mismatch_cm());
+  } else {
+    return {};
+  }
+  return text;
+}
+
+bool seam_refused(const SeamCheck& check) {
+  return check.gather_ratio() > kMaxGatherRatio;
 }
 
 void remove_piece(Garment& garment, int index) {

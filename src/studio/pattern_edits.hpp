@@ -68,8 +68,16 @@ int bend_segment(Garment& garment, int index, int segment, const Vec2& through_c
 /// The control point of the quadratic through `through` halfway from `a` to `b`.
 Vec2 quadratic_control(const Vec2& a, const Vec2& b, const Vec2& through);
 
-/// Seams whose sides differ by more than this (cm) are flagged: the
-/// drape's own check (validate_garment's default tolerance).
+/// Seams whose sides differ by more than this (cm) are eased or gathered
+/// (validate_garment's default tolerance).
 inline constexpr double kSeamMismatchCm = 1.0;
+
+/// How a seam's sides meet, as the seam list and the board say it: "" when
+/// they match; "eased 1.2 cm" when they differ by more than kSeamMismatchCm
+/// at a ratio a seam takes as ease; "gathered 1.30:1" up to kMaxGatherRatio;
+/// and, refused by the drape, "⚠ 5.2:1, more than any gather (4:1)".
+std::string seam_fit(const SeamCheck& check);
+/// Whether the drape refuses the seam: its sides differ more than any gather.
+bool seam_refused(const SeamCheck& check);
 
 }  // namespace toile::studio

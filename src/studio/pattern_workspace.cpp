@@ -403,12 +403,13 @@ void PatternWorkspace::refresh_lists() {
                                           QString::fromStdString(s.b.piece));
     try {
       const SeamCheck c = check_seam(garment_, s);
-      const bool bad = c.mismatch_cm() > kSeamMismatchCm;
+      const bool bad = seam_refused(c);
+      const std::string fit = seam_fit(c);
       text += QString("   %1 / %2 cm%3%4")
                   .arg(c.length_a_cm, 0, 'f', 1)
                   .arg(c.length_b_cm, 0, 'f', 1)
                   .arg(s.same_direction ? tr(" · same way") : QString())
-                  .arg(bad ? tr("  ⚠ mismatch") : QString());
+                  .arg(fit.empty() ? QString() : "  " + QString::fromStdString(fit));
       auto* item = new QListWidgetItem(text);
       item->setToolTip(QString::fromStdString(s.name));
       if (bad) item->setForeground(theme::kError);

@@ -292,6 +292,17 @@ Eigen::AlignedBox2d board_box(const Piece& piece) {
   return box;
 }
 
+// The seam list says how a seam's sides meet: matched, eased, gathered, or
+// beyond any gather (the only case drawn red: the drape refuses it).
+TEST(SeamFit, SaysEasedGatheredOrRefused) {
+  EXPECT_EQ(seam_fit({50.0, 50.4}), "");
+  EXPECT_EQ(seam_fit({90.0, 91.5}), "eased 1.5 cm");
+  EXPECT_EQ(seam_fit({28.7, 22.0}), "gathered 1.30:1");
+  EXPECT_FALSE(seam_refused({28.7, 22.0}));
+  EXPECT_EQ(seam_fit({60.0, 3.0}), "\u26a0 20.0:1, more than any gather (4:1)");
+  EXPECT_TRUE(seam_refused({60.0, 3.0}));
+}
+
 // GarmentCode's jumpsuit, its twelve panels each drawn round its own
 // origin, laid out: no two pieces overlap; the front row above the back
 // row above the sleeves; each row in the order its pieces lie round the
