@@ -170,5 +170,24 @@ TEST(ClothFormat, OversizedSmallAndUnwritablePiecesAreRefused) {
   EXPECT_THROW(cloth_to_text(f), OutputError);
 }
 
+// A .cloth piece has no outline, so a dart would come back filled in:
+// converting a garment with one is refused, naming the dart.
+TEST(ClothFormat, AGarmentWithADartIsRefused) {
+  Garment g;
+  g.name = "darted";
+  Piece p;
+  p.name = "p";
+  p.outline = {{0, 0}, {40, 0}, {40, 30}, {22, 30}, {20, 18}, {18, 30}, {0, 30}};
+  g.pieces = {p};
+  g.seams = {{"waist_dart", {"p", {3, 4}}, {"p", {4, 5}}, false}};
+  try {
+    garment_to_cloth(g, 2.0);
+    FAIL() << "converted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("waist_dart"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("JSON"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace toile

@@ -395,6 +395,16 @@ GridNodes cloth_piece_nodes(const ClothPiece& piece, double grid_cm) {
 }
 
 ClothGarment garment_to_cloth(const Garment& garment, double h) {
+  // A .cloth piece is its grid points only, and its mesh is rebuilt from
+  // them without the outline: a dart's wedge would be filled and its legs
+  // left inside the mesh, with no boundary for its seam to sew.
+  for (const Seam& seam : garment.seams) {
+    if (const Piece* piece = garment.find_piece(seam.a.piece); piece && dart_of(*piece, seam)) {
+      throw InputError("garment '" + garment.name + "': seam '" + seam.name +
+                       "' is a dart, which the .cloth format cannot hold (its mesh is rebuilt "
+                       "from grid points without the outline); save the pattern as JSON");
+    }
+  }
   ClothGarment out;
   out.name = garment.name;
   out.fabric = garment.fabric;

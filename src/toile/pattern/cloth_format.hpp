@@ -85,7 +85,9 @@ GridNodes cloth_piece_nodes(const ClothPiece& piece, double grid_cm);
 /// A garment discretised at `grid_cm` into .cloth form: each piece's nodes
 /// as spans (its grid shifted so that indices start at 0) and corrections,
 /// each seam as a sewing record of paired boundary particles, constraint
-/// points at their nearest particle, arrangements kept.
+/// points at their nearest particle, arrangements kept. Throws InputError
+/// naming the seam for a garment with a dart (dart_of), which .cloth
+/// cannot hold.
 ClothGarment garment_to_cloth(const Garment& garment, double grid_cm);
 
 /// A .cloth garment as a pattern model: each piece's outline is its mesh's
