@@ -137,7 +137,20 @@ void PatternCanvas::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), QColor(32, 32, 34));
   p.setRenderHint(QPainter::Antialiasing);
+  draw_grid(p);
+  draw_pieces(p);
+  draw_seams(p);
+  draw_pins_and_tools(p);
+  // The scale, bottom left.
+  p.setPen(QColor(160, 160, 166));
+  p.drawText(QRectF(10, height() - 24, 300, 18), Qt::AlignLeft,
+             tr("grid %1 cm · %2 pieces · %3 seams")
+                 .arg(grid_cm_)
+                 .arg(garment_->pieces.size())
+                 .arg(garment_->seams.size()));
+}
 
+void PatternCanvas::draw_grid(QPainter& p) const {
   // The grid: every cell, with a stronger line every 10 cm.
   const Vec2 lo = to_cm(QPointF(0, height())), hi = to_cm(QPointF(width(), 0));
   const double step =
@@ -151,7 +164,9 @@ void PatternCanvas::paintEvent(QPaintEvent*) {
     p.setPen(std::abs(std::remainder(y, 10.0)) < 1e-6 ? major : minor);
     p.drawLine(to_view({lo.x(), y}), to_view({hi.x(), y}));
   }
+}
 
+void PatternCanvas::draw_pieces(QPainter& p) const {
   // The pieces, with their names, grain arrows and size.
   for (std::size_t i = 0; i < garment_->pieces.size(); ++i) {
     const Piece& piece = garment_->pieces[i];
@@ -195,7 +210,9 @@ void PatternCanvas::paintEvent(QPaintEvent*) {
                    .arg(box.sizes().x(), 0, 'f', 1)
                    .arg(box.sizes().y(), 0, 'f', 1));
   }
+}
 
+void PatternCanvas::draw_seams(QPainter& p) const {
   // Seams: each side along its span with an arrow at its end; dashed
   // lines join the ends that meet. Red, with the difference, when the
   // lengths do not match.
@@ -226,7 +243,9 @@ void PatternCanvas::paintEvent(QPaintEvent*) {
                                                                 .arg(check.length_b_cm, 0, 'f', 1));
     }
   }
+}
 
+void PatternCanvas::draw_pins_and_tools(QPainter& p) const {
   // Pins.
   for (const ConstraintPoint& c : garment_->constraints) {
     const QPointF v = to_view(c.point_cm);
@@ -284,13 +303,6 @@ void PatternCanvas::paintEvent(QPaintEvent*) {
     p.setPen(QPen(theme::kHighlight, 2.0));
     p.drawPolyline(curve);
   }
-  // The scale, bottom left.
-  p.setPen(QColor(160, 160, 166));
-  p.drawText(QRectF(10, height() - 24, 300, 18), Qt::AlignLeft,
-             tr("grid %1 cm · %2 pieces · %3 seams")
-                 .arg(grid_cm_)
-                 .arg(garment_->pieces.size())
-                 .arg(garment_->seams.size()));
 }
 
 // ---- input -------------------------------------------------------------------

@@ -19,6 +19,8 @@
 
 #include "toile/pattern/garment.hpp"
 
+class QPainter;
+
 namespace toile::studio {
 
 enum class PatternTool { kSelect, kDraw, kSew, kPin, kCurve };
@@ -63,6 +65,11 @@ class PatternCanvas : public QWidget {
 
  private:
   void fit_now();
+  // paintEvent's layers, bottom to top.
+  void draw_grid(QPainter& p) const;
+  void draw_pieces(QPainter& p) const;
+  void draw_seams(QPainter& p) const;
+  void draw_pins_and_tools(QPainter& p) const;
   int piece_at(const Vec2& cm) const;
   // The outline vertex nearest the cursor within a few pixels: (piece, vertex).
   std::optional<std::pair<int, int>> vertex_at(const QPointF& view) const;

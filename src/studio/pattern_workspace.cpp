@@ -116,6 +116,35 @@ void PatternWorkspace::build_ui() {
   connect(canvas_, &PatternCanvas::selection_changed, this, &PatternWorkspace::show_piece);
   connect(canvas_, &PatternCanvas::message, this, &PatternWorkspace::status);
 
+  QToolBar* bar = build_toolbar();
+
+  // The side panel: pieces, seams, pins.
+  auto* panel = new QWidget;
+  panel->setObjectName("workspace-panel");
+  panel->setFixedWidth(300);
+  auto* side = new QVBoxLayout(panel);
+  side->setContentsMargins(10, 10, 10, 10);
+
+  side->addWidget(build_pieces_group());
+
+  side->addWidget(build_seams_group());
+
+  side->addWidget(build_pins_group());
+  side->addStretch(1);
+
+  auto* left = new QVBoxLayout;
+  left->setContentsMargins(0, 0, 0, 0);
+  left->setSpacing(0);
+  left->addWidget(bar);
+  left->addWidget(canvas_, 1);
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addLayout(left, 1);
+  layout->addWidget(panel);
+}
+
+QToolBar* PatternWorkspace::build_toolbar() {
   auto* bar = new QToolBar;
   bar->setIconSize(QSize(18, 18));
   auto file_button = [&](const QString& icon, const QString& text, auto slot) {
@@ -192,14 +221,10 @@ void PatternWorkspace::build_ui() {
     emit drape_requested(garment_, textures_, piece_fabrics_);
   });
   bar->addWidget(drape);
+  return bar;
+}
 
-  // The side panel: pieces, seams, pins.
-  auto* panel = new QWidget;
-  panel->setObjectName("workspace-panel");
-  panel->setFixedWidth(300);
-  auto* side = new QVBoxLayout(panel);
-  side->setContentsMargins(10, 10, 10, 10);
-
+QGroupBox* PatternWorkspace::build_pieces_group() {
   auto* pieces_group = new QGroupBox(tr("Pieces"));
   auto* pl = new QVBoxLayout(pieces_group);
   pieces_ = new QListWidget;
@@ -303,8 +328,10 @@ void PatternWorkspace::build_ui() {
   });
   for (QPushButton* b : {mirror, duplicate, remove}) row->addWidget(b);
   pl->addLayout(row);
-  side->addWidget(pieces_group);
+  return pieces_group;
+}
 
+QGroupBox* PatternWorkspace::build_seams_group() {
   auto* seams_group = new QGroupBox(tr("Seams"));
   auto* sl = new QVBoxLayout(seams_group);
   seams_ = new QListWidget;
@@ -321,8 +348,10 @@ void PatternWorkspace::build_ui() {
   seam_row->addWidget(reverse);
   seam_row->addWidget(unsew);
   sl->addLayout(seam_row);
-  side->addWidget(seams_group);
+  return seams_group;
+}
 
+QGroupBox* PatternWorkspace::build_pins_group() {
   auto* pins_group = new QGroupBox(tr("Pins"));
   auto* pin_form = new QFormLayout(pins_group);
   pin_landmark_ = new QComboBox;
@@ -341,19 +370,7 @@ void PatternWorkspace::build_ui() {
     }
   });
   pin_form->addRow(clear_pins);
-  side->addWidget(pins_group);
-  side->addStretch(1);
-
-  auto* left = new QVBoxLayout;
-  left->setContentsMargins(0, 0, 0, 0);
-  left->setSpacing(0);
-  left->addWidget(bar);
-  left->addWidget(canvas_, 1);
-  auto* layout = new QHBoxLayout(this);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->setSpacing(0);
-  layout->addLayout(left, 1);
-  layout->addWidget(panel);
+  return pins_group;
 }
 
 Piece* PatternWorkspace::current() {

@@ -24,6 +24,8 @@
 #include "toile/pattern/garment.hpp"
 
 class QComboBox;
+class QGroupBox;
+class QToolBar;
 class QDoubleSpinBox;
 class QLineEdit;
 class QListWidget;
@@ -98,6 +100,11 @@ class PatternWorkspace : public QWidget {
   class EditCommand;
 
   void build_ui();
+  // build_ui's parts: the board's toolbar and the side panel's groups.
+  QToolBar* build_toolbar();
+  QGroupBox* build_pieces_group();
+  QGroupBox* build_seams_group();
+  QGroupBox* build_pins_group();
   // Makes the edits since the last step one undo step named `what`; steps
   // with the same `merge` id (> 0) in a row become one (a spin box's turns).
   void commit(const QString& what, int merge = -1);

@@ -47,6 +47,44 @@ std::vector<double> vertex_params(const Piece& piece) {
   return s;  // s.back() is the perimeter
 }
 
+// The mesh's boundary: the edges of exactly one triangle, walked head to
+// tail; of several loops, the longest (the outer one).
+std::vector<int> outer_boundary(const std::vector<std::array<int, 3>>& triangles) {
+  std::vector<int> boundary;
+  std::map<std::pair<int, int>, int> edge_count;
+  for (const auto& t : triangles)
+    for (int e = 0; e < 3; ++e) {
+      const int a = t[static_cast<std::size_t>(e)], b = t[static_cast<std::size_t>((e + 1) % 3)];
+      ++edge_count[{std::min(a, b), std::max(a, b)}];
+    }
+  // Where two boundary loops touch at one particle (a "bowtie" at a thin
+  // spot), that particle has two outgoing boundary edges: walking the edges
+  // as an Euler circuit (Hierholzer) still gives one loop through all of them.
+  std::multimap<int, int> out;
+  for (const auto& t : triangles)
+    for (int e = 0; e < 3; ++e) {
+      const int a = t[static_cast<std::size_t>(e)], b = t[static_cast<std::size_t>((e + 1) % 3)];
+      if (edge_count[{std::min(a, b), std::max(a, b)}] == 1) out.emplace(a, b);
+    }
+  while (!out.empty()) {
+    std::vector<int> stack{out.begin()->first}, circuit;
+    while (!stack.empty()) {
+      const auto it = out.find(stack.back());
+      if (it == out.end()) {
+        circuit.push_back(stack.back());
+        stack.pop_back();
+      } else {
+        stack.push_back(it->second);
+        out.erase(it);
+      }
+    }
+    std::reverse(circuit.begin(), circuit.end());
+    circuit.pop_back();                                        // the start, repeated at the end
+    if (circuit.size() > boundary.size()) boundary = circuit;  // the outer loop
+  }
+  return boundary;
+}
+
 }  // namespace
 
 GridNodes discretize_nodes(const Piece& piece, double h) {
@@ -257,38 +295,7 @@ PieceMesh build_grid_mesh(const GridNodes& nodes, double h, const std::vector<Ve
     if (kept(at(i, j + 1))) add_spring(here, at(i, j + 2), SpringKind::kBending);
   }
 
-  // The boundary: edges of exactly one triangle, walked head to tail.
-  std::map<std::pair<int, int>, int> edge_count;
-  for (const auto& t : mesh.triangles)
-    for (int e = 0; e < 3; ++e) {
-      const int a = t[static_cast<std::size_t>(e)], b = t[static_cast<std::size_t>((e + 1) % 3)];
-      ++edge_count[{std::min(a, b), std::max(a, b)}];
-    }
-  // Where two boundary loops touch at one particle (a "bowtie" at a thin
-  // spot), that particle has two outgoing boundary edges: walking the edges
-  // as an Euler circuit (Hierholzer) still gives one loop through all of them.
-  std::multimap<int, int> out;
-  for (const auto& t : mesh.triangles)
-    for (int e = 0; e < 3; ++e) {
-      const int a = t[static_cast<std::size_t>(e)], b = t[static_cast<std::size_t>((e + 1) % 3)];
-      if (edge_count[{std::min(a, b), std::max(a, b)}] == 1) out.emplace(a, b);
-    }
-  while (!out.empty()) {
-    std::vector<int> stack{out.begin()->first}, circuit;
-    while (!stack.empty()) {
-      const auto it = out.find(stack.back());
-      if (it == out.end()) {
-        circuit.push_back(stack.back());
-        stack.pop_back();
-      } else {
-        stack.push_back(it->second);
-        out.erase(it);
-      }
-    }
-    std::reverse(circuit.begin(), circuit.end());
-    circuit.pop_back();  // the start, repeated at the end
-    if (circuit.size() > mesh.boundary.size()) mesh.boundary = circuit;  // the outer loop
-  }
+  mesh.boundary = outer_boundary(mesh.triangles);
   return mesh;
 }
 
