@@ -12,10 +12,7 @@ build: setup
 	@cmake --preset dev >/dev/null
 	@cmake --build --preset dev
 
-# A build/asan configured with GCC (before the ASan build moved to clang)
-# cannot be reconfigured in place: it is started afresh.
 asan: setup
-	@grep -qs '^CMAKE_CXX_COMPILER:.*clang' build/asan/CMakeCache.txt || rm -rf build/asan
 	@cmake --preset asan >/dev/null
 	@cmake --build --preset asan
 
@@ -30,13 +27,13 @@ studio: setup
 	@cmake --build --preset release --target toile-studio
 	@./build/release/src/studio/toile-studio $(DOC)
 
-# Every test through CTest, then the same tests under ASan+UBSan but those
-# labelled slow (the dozen whole drapes of drape_matrix_tests), then every
-# reader's libFuzzer target for 10 s so that regressions show.
-test: build asan
-	@ctest --preset dev -j2
-	@ctest --preset asan -j2 -LE slow
-	@FUZZ_SECONDS=10 bash scripts/fuzz
+# Every test through CTest in the dev build, then the same tests under ASan +
+# UBSan but those labelled slow (whole drapes; the sanitizer build leaves out
+# the studio), then every reader's libFuzzer target for 10 s so that
+# regressions show; the time of each phase is printed at the end
+# (scripts/test).
+test:
+	@bash scripts/test
 
 # Every reader's libFuzzer target for FUZZ_SECONDS each (default 60), from
 # the ASan + UBSan build (clang; tests/fuzz, scripts/fuzz).

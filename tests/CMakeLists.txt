@@ -7,9 +7,13 @@ set(TOILE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 
 # toile_module_test(NAME LIBRARIES lib... SOURCES file... [LABELS label...]):
 # a test program that links only the libraries it names. The sanitizer run
-# of `make test` leaves out the tests labelled `slow`.
+# of `make test` leaves out the tests labelled `slow`, so the sanitizer build
+# does not build them either.
 function(toile_module_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LIBRARIES;SOURCES;LABELS")
+  if(TOILE_SANITIZE AND "slow" IN_LIST arg_LABELS)
+    return()
+  endif()
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} toile_warnings GTest::gtest_main
                         nlohmann_json::nlohmann_json)

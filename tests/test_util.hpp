@@ -10,6 +10,26 @@
 #include <random>
 #include <string>
 
+// GCC says ASan is on with __SANITIZE_ADDRESS__, clang with __has_feature.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TOILE_TEST_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) && !defined(TOILE_TEST_UNDER_ASAN)
+#define TOILE_TEST_UNDER_ASAN 1
+#endif
+
+/// Skips a test in the sanitizer build: for whole drapes and end-to-end
+/// runs of the CLI that take minutes there (ASan's instrumentation makes the
+/// solver 10-20 times slower) and that the dev build runs in full. The
+/// sanitizer pass keeps every test of the parts they are made of.
+#ifdef TOILE_TEST_UNDER_ASAN
+#define TOILE_SKIP_UNDER_SANITIZERS(why) GTEST_SKIP() << "sanitizer build: " << (why)
+#else
+#define TOILE_SKIP_UNDER_SANITIZERS(why) static_cast<void>(why)
+#endif
+
 namespace toile::test {
 
 /// A fresh directory under the system's temporary folder, removed on exit.

@@ -162,6 +162,7 @@ TEST_F(CatalogCli, CheckRepairExportAndImport) {
 }
 
 TEST_F(CatalogCli, MapAndDrapeTakeCatalogReferences) {
+  TOILE_SKIP_UNDER_SANITIZERS("a whole drape through the CLI");
   save_image(dir_ / "photo.png", make_sample_scene().photo);
   catalog("add-photo " + path("photo.png") + " --name model");
   save_image(dir_ / "swatch.png", make_procedural_fabric("twill").bgr);

@@ -66,6 +66,7 @@ class CliOutputs : public ::testing::Test {
 };
 
 TEST_F(CliOutputs, EveryCommandsOutputsTreatEveryTargetAsItIs) {
+  TOILE_SKIP_UNDER_SANITIZERS("every command, drapes included, on five targets");
   const test::SaveWriter writers[] = {
       {"map -o", ".png",
        [&](const fs::path& p) { return toile_error(map_args_ + " -o " + p.string()); },

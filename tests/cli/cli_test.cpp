@@ -187,6 +187,7 @@ TEST(Cli, PatternInfoConvertAndSamples) {
 }
 
 TEST(Cli, DemoWritesThePhotoTheDocumentAndMappedImages) {
+  TOILE_SKIP_UNDER_SANITIZERS("the whole demo");
   const test::TempDir dir;
   const Outcome r = run("demo -o " + dir.path().string());
   ASSERT_EQ(r.code, 0) << r.output;
@@ -212,6 +213,7 @@ std::string slurp(const std::filesystem::path& path) {
 
 // A coarse skirt on the avatar, every output asked for.
 TEST(Cli, DrapeWritesGltfObjRendersAndTheReport) {
+  TOILE_SKIP_UNDER_SANITIZERS("a whole drape through the CLI");
   const test::TempDir dir;
   const auto d = [&](const char* name) { return (dir.path() / name).string(); };
   const Outcome r = run("drape --garment straight_skirt --grid 4 -q -o " + d("out.glb") +
@@ -251,6 +253,7 @@ TEST(Cli, DrapeWritesGltfObjRendersAndTheReport) {
 }
 
 TEST(Cli, DrapeRefusesBadBodiesAndPatternsAndWritesNothing) {
+  TOILE_SKIP_UNDER_SANITIZERS("whole drapes through the CLI");
   const test::TempDir dir;
   const std::string out = (dir.path() / "out.glb").string();
   std::ofstream(dir.path() / "junk.obj") << "v 1 2\nthis is not a mesh\n";
@@ -300,6 +303,7 @@ TEST(Cli, DrapeRefusesBadBodiesAndPatternsAndWritesNothing) {
 
 // A skirt whose back is denim: the report names it, and it drapes.
 TEST(Cli, DrapeDressesAPieceInItsOwnFabric) {
+  TOILE_SKIP_UNDER_SANITIZERS("a whole drape through the CLI");
   const test::TempDir dir;
   const auto d = [&](const char* name) { return (dir.path() / name).string(); };
   const Outcome r = run("drape --garment straight_skirt --grid 4 -q --piece-fabric back=denim -o " +

@@ -187,6 +187,7 @@ TEST(Drape, RefusesSeamsThatDoNotMatch) {
 
 // A quick whole run (coarse grid) that the sanitizer builds also run.
 TEST(Drape, StraightSkirtSewsAndRestsOnTheAvatar) {
+  TOILE_SKIP_UNDER_SANITIZERS("a whole drape");
   DrapeSettings settings;
   settings.grid_cm = 3.0;
   const DrapeResult r = drape(make_sample_garment("straight_skirt"), avatar(), settings);

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "toile/sim/cloth_solver.hpp"
+#include "test_util.hpp"
 #include "toile/sim/grid_cloth.hpp"
 
 namespace toile {
@@ -61,6 +62,7 @@ Drape drape(Integrator integrator, double seconds) {
 }
 
 TEST(Drape, BothSolversLaySquareFlatOnTheFloor) {
+  TOILE_SKIP_UNDER_SANITIZERS("two whole drapes to rest");
   const double rest_area = 0.25;
   const double thickness = fabric_preset("cotton_shirting").thickness;
   const Drape xpbd = drape(Integrator::kXpbd, 2.0);

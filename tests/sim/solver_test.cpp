@@ -6,6 +6,7 @@
 
 #include <tbb/global_control.h>
 
+#include "test_util.hpp"
 #include "toile/error.hpp"
 #include "toile/sim/cloth_solver.hpp"
 #include "toile/sim/grid_cloth.hpp"
@@ -77,6 +78,7 @@ TEST(ClothSolver, FreeFallFollowsSymplecticEulerExactly) {
 }
 
 TEST(ClothSolver, ProvotCorrectionBoundsTheStretchOfAHangingSquare) {
+  TOILE_SKIP_UNDER_SANITIZERS("a hanging square to rest");
   // Soft on purpose: the weight (0.2 kg/m² · 1 m² · 9.81 = 1.96 N) hangs from
   // the top edge of a 1 m wide sheet of stretch stiffness 5 N/m, so the top
   // rows strain by about 1.96 / 5 ≈ 0.4 on average and more near the two

@@ -16,16 +16,6 @@
 #include "test_util.hpp"
 #include "toile/image/image_io.hpp"
 
-// GCC says ASan is on with __SANITIZE_ADDRESS__, clang with __has_feature.
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TOILE_HAS_ADDRESS_SANITIZER 1
-#endif
-#endif
-#ifndef TOILE_HAS_ADDRESS_SANITIZER
-#define TOILE_HAS_ADDRESS_SANITIZER 0
-#endif
-
 namespace fs = std::filesystem;
 
 namespace toile {
@@ -71,13 +61,10 @@ TEST(StudioScreenshot, WholeWindowWithAMappedPhoto) {
 // toile-studio --drape SAMPLE --simulate --screenshot: the 3D workspace
 // with the sample dress draped on the avatar, the whole window written.
 TEST(StudioScreenshot, DrapeSimulatesTheSampleAndWritesTheWindow) {
-#if defined(__SANITIZE_ADDRESS__) || TOILE_HAS_ADDRESS_SANITIZER
-  // The 3D view's GL driver (Mesa's llvmpipe, loaded with dlopen) leaks a
-  // little at exit, and LeakSanitizer cannot name the library for its
-  // suppression (the frames come unsymbolized). The 3D workspace's tests
-  // run in the dev build, as the drape matrix does (label slow).
-  GTEST_SKIP() << "a whole drape in the GL view: dev build only";
-#endif
+  // Also: the 3D view's GL driver (Mesa's llvmpipe, loaded with dlopen)
+  // leaks a little at exit, and LeakSanitizer cannot name the library for
+  // its suppression (the frames come unsymbolized).
+  TOILE_SKIP_UNDER_SANITIZERS("a whole drape in the GL view");
   test::TempDir dir;
   const fs::path png = dir / "drape.png";
   const std::string cmd =
