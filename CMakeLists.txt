@@ -40,6 +40,7 @@ if(TOILE_FUZZ)
 endif()
 
 include(cmake/Dependencies.cmake)
+include(cmake/ToileModule.cmake)
 
 add_subdirectory(src/toile)
 add_subdirectory(src/cli)

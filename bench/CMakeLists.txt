@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
 add_executable(mapping_bench mapping_bench.cpp)
-target_link_libraries(mapping_bench PRIVATE toile::core toile_warnings benchmark::benchmark)
+target_link_libraries(mapping_bench PRIVATE toile_mapping toile_warnings benchmark::benchmark)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim_bench.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/collide_bench.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/peer.cmake)

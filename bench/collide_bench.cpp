@@ -38,7 +38,7 @@ void BM_Resolve(benchmark::State& state) {
   const auto particles = static_cast<std::size_t>(state.range(0));
   BodyColliderSettings settings;
   settings.use_octree = state.range(1) != 0;
-  const BodyCollider collider(*mesh, settings);
+  BodyCollider collider(*mesh, settings);
   const std::vector<Eigen::Vector3d> normals = vertex_normals(*mesh);
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(0.0, 1.0);

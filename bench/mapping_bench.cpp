@@ -46,7 +46,7 @@ RegionSpec region(WarpMethod method) {
   r.shading = {ShadingMode::kRatio, 1.0f, 0.3f, 0.9f};
   r.method = method;
   r.interpolation = Interpolation::kMonotoneCubic;
-  r.source_mesh = make_grid_mesh(cv::Rect2f(980, 730, 2040, 1540), 7, 7);
+  r.source_mesh = make_control_mesh(cv::Rect2f(980, 730, 2040, 1540), 7, 7);
   r.dest_mesh = r.source_mesh;
   cv::RNG rng(3);
   for (int i = 1; i < 6; ++i)

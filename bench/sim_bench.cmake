@@ -1,2 +1,2 @@
 add_executable(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE toile::core toile_warnings benchmark::benchmark)
+target_link_libraries(sim_bench PRIVATE toile_sim toile_warnings benchmark::benchmark)

@@ -41,7 +41,7 @@ void BM_Step(benchmark::State& state, Integrator integrator) {
     settings.time_step = 0.5 * ClothSolver(model, fabric, settings).explicit_time_step_limit();
   }
   ClothSolver solver(model, fabric, settings);
-  const PlaneCollider floor(0.0);
+  PlaneCollider floor(0.0);
   solver.add_collider(floor);
   for (auto _ : state) {
     if (!solver.step().ok()) state.SkipWithError("the stability guard stopped the run");

@@ -25,17 +25,16 @@ function(toile_module_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${arg_LABELS}")
 endfunction()
 
-# toile_test(NAME file...): a test program of the image-to-sim core.
-function(toile_test name)
-  toile_module_test(${name} LIBRARIES toile::core SOURCES ${ARGN})
-endfunction()
-
-toile_test(image_tests image/hsi_test.cpp image/image_io_test.cpp image/shading_test.cpp)
-toile_test(warp_tests warp/control_mesh_test.cpp warp/curve_test.cpp
-           warp/inverse_bilinear_test.cpp warp/two_pass_test.cpp)
-toile_test(mapping_tests mapping/region_test.cpp mapping/fabric_test.cpp
-           mapping/mapper_test.cpp mapping/document_test.cpp)
-toile_test(cli_tests cli/cli_test.cpp cli/catalog_cli_test.cpp cli/cli_outputs_test.cpp)
+toile_module_test(image_tests LIBRARIES toile_image
+                  SOURCES image/hsi_test.cpp image/image_io_test.cpp image/shading_test.cpp)
+toile_module_test(warp_tests LIBRARIES toile_warp
+                  SOURCES warp/control_mesh_test.cpp warp/curve_test.cpp
+                          warp/inverse_bilinear_test.cpp warp/two_pass_test.cpp)
+toile_module_test(mapping_tests LIBRARIES toile_mapping
+                  SOURCES mapping/region_test.cpp mapping/fabric_test.cpp
+                          mapping/mapper_test.cpp mapping/document_test.cpp)
+toile_module_test(cli_tests LIBRARIES toile_cli
+                  SOURCES cli/cli_test.cpp cli/catalog_cli_test.cpp cli/cli_outputs_test.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/pattern/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mesh/tests.cmake)
@@ -45,6 +44,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/render/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/drape/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/catalog/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/faults/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/layering/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/units/tests.cmake)
 add_dependencies(cli_tests toile)
 toile_module_test(fuzz_regression_tests LIBRARIES toile_fuzz_entries SOURCES fuzz/regression_test.cpp)
 if(TOILE_BUILD_STUDIO)

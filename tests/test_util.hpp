@@ -10,6 +10,8 @@
 #include <random>
 #include <string>
 
+#include "toile/error.hpp"
+
 // GCC says ASan is on with __SANITIZE_ADDRESS__, clang with __has_feature.
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
@@ -31,6 +33,18 @@
 #endif
 
 namespace toile::test {
+
+/// The message of the `Error` (InputError unless named) that `f` throws, or
+/// "" when it throws none; another exception passes through.
+template <class Error = InputError, class F>
+std::string error_message(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
 
 /// A fresh directory under the system's temporary folder, removed on exit.
 class TempDir {

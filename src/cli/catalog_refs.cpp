@@ -3,19 +3,8 @@
 #include "toile/catalog/references.hpp"
 
 namespace toile::cli {
-namespace {
 
-using catalog::Item;
 using catalog::Kind;
-
-// The item a reference of `kind` names; nothing when `text` is no reference
-// (the catalog is opened only for a reference).
-std::optional<Item> referenced(const std::string& text, Kind kind, const std::string& dir) {
-  if (!catalog::parse_item_ref(text)) return std::nullopt;
-  return catalog::referenced_item(*open_cli_catalog(dir), text, kind);
-}
-
-}  // namespace
 
 void add_catalog_option(CLI::App& cmd, std::string& dir) {
   cmd.add_option("--catalog", dir,
@@ -37,23 +26,28 @@ const CLI::Validator& existing_file_or_item_ref() {
   return v;
 }
 
-std::string catalog_file(const std::string& text, Kind kind, const std::string& dir) {
-  if (!catalog::parse_item_ref(text)) return text;
-  return catalog::referenced_file(*open_cli_catalog(dir), text, kind).string();
+catalog::Catalog& CatalogRefs::catalog() {
+  if (!catalog_) catalog_ = open_cli_catalog(dir_);
+  return *catalog_;
 }
 
-MappingDocument resolve_catalog_refs(const MappingDocument& doc, const std::string& dir) {
+std::string CatalogRefs::file(const std::string& text, Kind kind) {
+  if (!catalog::parse_item_ref(text)) return text;
+  return catalog::referenced_file(catalog(), text, kind).string();
+}
+
+MappingDocument CatalogRefs::resolve(const MappingDocument& doc) {
   MappingDocument out = doc;
-  out.photo_href = catalog_file(doc.photo_href, Kind::kPhoto, dir);
+  out.photo_href = file(doc.photo_href, Kind::kPhoto);
   for (FabricRef& f : out.fabrics) {
-    if (catalog::parse_item_ref(f.href)) f = catalog::resolve_fabric_ref(*open_cli_catalog(dir), f);
+    if (catalog::parse_item_ref(f.href)) f = catalog::resolve_fabric_ref(catalog(), f);
   }
   return out;
 }
 
-FabricProperties drape_fabric(const std::string& text, const std::string& dir) {
-  const std::optional<Item> item = referenced(text, Kind::kFabric, dir);
-  return item ? item->fabric->physics : fabric_preset(text);
+FabricProperties CatalogRefs::drape_fabric(const std::string& text) {
+  if (!catalog::parse_item_ref(text)) return fabric_preset(text);
+  return catalog::referenced_item(catalog(), text, Kind::kFabric).fabric->physics;
 }
 
 }  // namespace toile::cli

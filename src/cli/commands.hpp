@@ -26,7 +26,7 @@ struct UsageError : std::runtime_error {
 
 using Runner = std::function<int()>;
 
-/// The exit codes of every command (README, "Exit codes").
+/// The exit codes of every command (docs/cli.md).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 1;  ///< bad input, or an output that cannot be written
 inline constexpr int kExitUsage = 2;

@@ -96,7 +96,7 @@ void write_renders(const fs::path& dir, const DrapeBody& body, const ClothModel&
 
 // The garment to drape: by name from a pattern file (the first without a
 // name), or a built-in sample drafted to the body's measurements.
-Garment choose_garment(const DrapeJob& job, const DrapeBody& body,
+Garment choose_garment(const DrapeJob& job, CatalogRefs& refs, const DrapeBody& body,
                        std::vector<std::string>& notes) {
   if (job.pattern.empty()) {
     const Measurements m = body_measurements(body);
@@ -108,8 +108,7 @@ Garment choose_garment(const DrapeJob& job, const DrapeBody& body,
     return make_sample_garment(
         job.garment.empty() ? std::string(kDefaultDrapeGarment) : job.garment, m);
   }
-  PatternFile file =
-      load_pattern_file(catalog_file(job.pattern, catalog::Kind::kStyle, job.catalog));
+  PatternFile file = load_pattern_file(refs.file(job.pattern, catalog::Kind::kStyle));
   std::vector<Garment>& garments = file.pattern.garments;
   if (job.garment.empty()) {
     if (garments.size() > 1) {
@@ -180,11 +179,12 @@ int run_drape(const DrapeJob& job) {
                       job.landmarks.empty() ? std::nullopt : std::optional<fs::path>(job.landmarks),
                       job.facing);
   std::vector<std::string> notes;
-  const Garment garment = choose_garment(job, body, notes);
+  CatalogRefs refs(job.catalog);
+  const Garment garment = choose_garment(job, refs, body, notes);
   const std::string fabric = !job.fabric.empty()       ? job.fabric
                              : !garment.fabric.empty() ? garment.fabric
                                                        : std::string("cotton_shirting");
-  settings.fabric = drape_fabric(fabric, job.catalog);
+  settings.fabric = refs.drape_fabric(fabric);
   std::map<std::string, std::string> piece_fabric_names;
   for (const std::string& assignment : job.piece_fabrics) {
     const std::size_t eq = assignment.find('=');
@@ -192,7 +192,7 @@ int run_drape(const DrapeJob& job) {
       throw UsageError("--piece-fabric: expected PIECE=FABRIC, got '" + assignment + "'");
     }
     const std::string piece = assignment.substr(0, eq), name = assignment.substr(eq + 1);
-    settings.piece_fabrics[piece] = drape_fabric(name, job.catalog);
+    settings.piece_fabrics[piece] = refs.drape_fabric(name);
     piece_fabric_names[piece] = name;
   }
 

@@ -75,12 +75,12 @@ std::string relative_to(const fs::path& target, const fs::path& doc) {
   return fs::relative(fs::absolute(target), base).generic_string();
 }
 
-// The document for one region given by options; `photo_rows` sets the default
-// scale.
-MappingDocument document_from_options(const MapOptions& o, int photo_rows,
-                                      const fs::path& doc_path) {
+// The document for one region given by options, with the paths as given;
+// its scale comes with the photo (apply_scale). Throws UsageError for a bad
+// option before any file is read.
+MappingDocument document_from_options(const MapOptions& o) {
   MappingDocument doc;
-  doc.photo_href = doc_path.empty() ? o.photo : relative_to(o.photo, doc_path);
+  doc.photo_href = o.photo;
   RegionSpec region;
   region.name = "region";
   region.shape.outline = parse_region(o.region);
@@ -97,7 +97,7 @@ MappingDocument document_from_options(const MapOptions& o, int photo_rows,
     if (o.fabric.rfind("procedural:", 0) == 0) {
       ref.procedural = o.fabric.substr(11);
     } else {
-      ref.href = doc_path.empty() ? o.fabric : relative_to(o.fabric, doc_path);
+      ref.href = o.fabric;
     }
     if (o.fabric_ppcm && !ref.procedural.empty()) {
       throw UsageError(
@@ -108,8 +108,6 @@ MappingDocument document_from_options(const MapOptions& o, int photo_rows,
     doc.fabrics.push_back(ref);
     region.fabric_id = ref.id;
   }
-  // Without a stated scale, assume the photo's height spans about 2 m.
-  region.placement.px_per_cm = o.px_per_cm.value_or(photo_rows / 200.0);
   region.placement.rotation_deg = o.rotation;
   try {
     region.shading.mode = parse_shading_mode(o.shading);
@@ -126,21 +124,34 @@ MappingDocument document_from_options(const MapOptions& o, int photo_rows,
   // The mesh covers the outline and its feathered edge.
   const cv::Rect2f b = polygon_bounds(region.shape.outline);
   const float grow = 3.0f * o.feather + 1.0f;
-  region.source_mesh = make_grid_mesh(
+  region.source_mesh = make_control_mesh(
       cv::Rect2f(b.x - grow, b.y - grow, b.width + 2 * grow, b.height + 2 * grow), rows, cols);
   region.dest_mesh = region.source_mesh;
   doc.regions.push_back(region);
   return doc;
 }
 
-// --px-per-repeat: the scale that makes one repeat of the region's fabric
-// span that many photo pixels across.
-void apply_px_per_repeat(const MapOptions& o, const FabricSet& fabrics, MappingDocument& doc) {
-  if (!o.px_per_repeat) return;
+// The region's scale: --px-per-cm; or --px-per-repeat, which makes one repeat
+// of the region's fabric span that many photo pixels across; or, with
+// neither, as if the photo's height spanned about 2 m.
+void apply_scale(const MapOptions& o, int photo_rows, const FabricSet& fabrics,
+                 MappingDocument& doc) {
   RegionSpec& region = doc.regions.front();
+  region.placement.px_per_cm = o.px_per_cm.value_or(photo_rows / 200.0);
+  if (!o.px_per_repeat) return;
   const auto f = fabrics.find(region.fabric_id);
   if (f == fabrics.end()) throw UsageError("--px-per-repeat needs a fabric, not a colour");
   region.placement.px_per_cm = *o.px_per_repeat / f->second.repeat_width_cm();
+}
+
+// The document with its file paths relative to where it is saved (catalog
+// references and procedural fabrics as they are).
+MappingDocument relative_to_saved(MappingDocument doc, const fs::path& saved) {
+  doc.photo_href = relative_to(doc.photo_href, saved);
+  for (FabricRef& f : doc.fabrics) {
+    if (!f.href.empty()) f.href = relative_to(f.href, saved);
+  }
+  return doc;
 }
 
 int run_map(const MapOptions& o) {
@@ -160,6 +171,7 @@ int run_map(const MapOptions& o) {
         "give either a document (toile map DOC.xml) or --photo with --fabric and "
         "--region");
   }
+  CatalogRefs refs(o.catalog);
   MappingDocument doc;
   cv::Mat photo;
   FabricSet fabrics;
@@ -169,11 +181,11 @@ int run_map(const MapOptions& o) {
       throw UsageError("--fabric and --region apply only without a document");
     }
     doc_name = o.document;
-    const fs::path file = catalog_file(o.document, catalog::Kind::kDocument, o.catalog);
+    const fs::path file = refs.file(o.document, catalog::Kind::kDocument);
     doc = load_mapping_document(file);
     validate_mapping_document(doc, doc_name);
     const fs::path base = file.parent_path();
-    const MappingDocument inputs = resolve_catalog_refs(doc, o.catalog);
+    const MappingDocument inputs = refs.resolve(doc);
     try {
       photo = load_image(base / inputs.photo_href);
     } catch (const InputError& e) {
@@ -188,13 +200,12 @@ int run_map(const MapOptions& o) {
     if (o.fabric.empty() || o.region.empty()) {
       throw UsageError("--photo needs --fabric and --region");
     }
-    document_from_options(o, 1000, {});  // checks the options before any file is read
-    photo = load_image(catalog_file(o.photo, catalog::Kind::kPhoto, o.catalog));
-    doc = document_from_options(o, photo.rows, {});
+    doc = document_from_options(o);
+    photo = load_image(refs.file(o.photo, catalog::Kind::kPhoto));
     doc_name = "command line";
+    fabrics = load_fabrics(refs.resolve(doc), {});
+    apply_scale(o, photo.rows, fabrics, doc);
     validate_mapping_document(doc, doc_name);
-    fabrics = load_fabrics(resolve_catalog_refs(doc, o.catalog), {});
-    apply_px_per_repeat(o, fabrics, doc);
   }
 
   Mapper mapper(photo);
@@ -206,12 +217,8 @@ int run_map(const MapOptions& o) {
 
   save_image(output, result, 95, o.format);
   if (!o.save_doc.empty()) {
-    MappingDocument saved = doc;
-    if (!from_document) {  // the same document with paths relative to where it is saved
-      saved = document_from_options(o, photo.rows, fs::path(o.save_doc));
-      apply_px_per_repeat(o, fabrics, saved);
-    }
-    save_mapping_document(saved, output_path(o.save_doc));
+    save_mapping_document(from_document ? doc : relative_to_saved(doc, o.save_doc),
+                          output_path(o.save_doc));
   }
   if (!o.report.empty()) {
     const nlohmann::json report = {

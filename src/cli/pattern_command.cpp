@@ -62,7 +62,7 @@ int run_info(const std::string& path, double grid_cm, bool json) {
       const Piece& p = g.pieces[pi];
       const PieceMesh mesh =
           loaded.cloth
-              ? build_grid_mesh(cloth_piece_nodes(loaded.cloth->garments[gi].pieces[pi], h), h)
+              ? build_piece_mesh(cloth_piece_nodes(loaded.cloth->garments[gi].pieces[pi], h), h)
               : discretize_piece(p, h);
       double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
       for (const Vec2& v : p.outline) {

@@ -13,13 +13,17 @@ add_library(toile_studio_lib STATIC
   fabric_window.cpp
   fitting_view.cpp
   fitting_workspace.cpp
+  fitting_workspace_panels.cpp
   image_convert.cpp
   low_priority.cpp
   main_window.cpp
+  main_window_documents.cpp
+  main_window_menus.cpp
   mesh_edit.cpp
   pattern_canvas.cpp
   pattern_edits.cpp
   pattern_workspace.cpp
+  pattern_workspace_panels.cpp
   photo_piece.cpp
   piece_fabrics.cpp
   preview.cpp
@@ -29,11 +33,13 @@ add_library(toile_studio_lib STATIC
   studio_document.cpp
   theme.cpp
   work_view.cpp
+  work_view_drawing.cpp
 )
 set_target_properties(toile_studio_lib PROPERTIES AUTOMOC ON)
-target_include_directories(toile_studio_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+toile_include_root(studio_root studio studio ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(toile_studio_lib PUBLIC ${studio_root})
 target_link_libraries(toile_studio_lib
-  PUBLIC toile::core toile_catalog toile_drape toile_render Qt6::Widgets Qt6::Concurrent
+  PUBLIC toile_mapping toile_catalog toile_drape Qt6::Widgets Qt6::Concurrent
   PRIVATE TBB::tbb toile_warnings)
 
 add_executable(toile-studio main.cpp)

@@ -1,5 +1,5 @@
 #pragma once
-// The Style, Fabric and Color bars (paper-notes §2): thumbnails of the model
+// The Style, Fabric and Color bars (docs/paper.md §2): thumbnails of the model
 // photos and fabrics of the library, and colour swatches. Opening a photo
 // starts or reopens its document; clicking a fabric or a colour maps it into
 // the selected region at once.

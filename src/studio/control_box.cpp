@@ -53,7 +53,19 @@ ControlBox::ControlBox(StudioDocument* doc, QWidget* parent) : QWidget(parent), 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(8, 6, 8, 8);
   layout->setSpacing(8);
+  layout->addWidget(build_regions_group());
+  layout->addWidget(build_placement_group());
+  layout->addWidget(build_shading_group());
+  layout->addWidget(build_mesh_group());
+  layout->addStretch(1);
+  connect_edits();
 
+  connect(doc_, &StudioDocument::changed, this, &ControlBox::refresh);
+  connect(doc_, &StudioDocument::selection_changed, this, &ControlBox::refresh);
+  refresh();
+}
+
+QGroupBox* ControlBox::build_regions_group() {
   auto* regions_box = new QGroupBox(tr("Regions"));
   auto* rl = new QVBoxLayout(regions_box);
   regions_ = new QListWidget;
@@ -67,8 +79,11 @@ ControlBox::ControlBox(StudioDocument* doc, QWidget* parent) : QWidget(parent), 
   name_row->addWidget(delete_region_);
   rl->addWidget(regions_);
   rl->addLayout(name_row);
-  layout->addWidget(regions_box);
 
+  return regions_box;
+}
+
+QGroupBox* ControlBox::build_placement_group() {
   placement_box_ = new QGroupBox(tr("Fabric placement"));
   auto* pf = new QFormLayout(placement_box_);
   scale_ = spin(0.01, 10000, 0.5, 2, tr(" px/cm"));
@@ -83,8 +98,11 @@ ControlBox::ControlBox(StudioDocument* doc, QWidget* parent) : QWidget(parent), 
   pf->addRow(tr("Scale"), scale_);
   pf->addRow(tr("Rotation"), rotation_);
   pf->addRow(tr("Offset"), offset_row);
-  layout->addWidget(placement_box_);
 
+  return placement_box_;
+}
+
+QGroupBox* ControlBox::build_shading_group() {
   shading_box_ = new QGroupBox(tr("Shading"));
   auto* sf = new QFormLayout(shading_box_);
   mode_ = new QComboBox;
@@ -106,8 +124,11 @@ ControlBox::ControlBox(StudioDocument* doc, QWidget* parent) : QWidget(parent), 
   sf->addRow(tr("Strength"), pair_row(strength_slider_, strength_));
   sf->addRow(tr("Gloss"), pair_row(gloss_slider_, gloss_));
   sf->addRow(tr("Feather"), feather_);
-  layout->addWidget(shading_box_);
 
+  return shading_box_;
+}
+
+QGroupBox* ControlBox::build_mesh_group() {
   mesh_box_ = new QGroupBox(tr("Mesh"));
   auto* mf = new QFormLayout(mesh_box_);
   rows_ = new QSpinBox;
@@ -137,10 +158,12 @@ ControlBox::ControlBox(StudioDocument* doc, QWidget* parent) : QWidget(parent), 
   mf->addRow(tr("Warp"), method_);
   mf->addRow(tr("Falloff"), falloff_);
   mf->addRow(buttons);
-  layout->addWidget(mesh_box_);
-  layout->addStretch(1);
+  return mesh_box_;
+}
 
-  // Edits.
+// Every control's change becomes an undoable edit of the selected region
+// (none while refresh() sets the controls from the document).
+void ControlBox::connect_edits() {
   auto edit = [this](const QString& text, MergeKey key, auto change) {
     if (!refreshing_) doc_->edit_selected(text, change, key);
   };
@@ -196,10 +219,6 @@ ControlBox::ControlBox(StudioDocument* doc, QWidget* parent) : QWidget(parent), 
   connect(reset_, &QPushButton::clicked, this, &ControlBox::reset_mesh);
   connect(falloff_, &QDoubleSpinBox::valueChanged, this,
           [this](double v) { emit falloff_changed(static_cast<float>(v)); });
-
-  connect(doc_, &StudioDocument::changed, this, &ControlBox::refresh);
-  connect(doc_, &StudioDocument::selection_changed, this, &ControlBox::refresh);
-  refresh();
 }
 
 void ControlBox::set_mesh_size(int rows, int cols) {

@@ -1,5 +1,5 @@
 #pragma once
-// The control box (paper-notes §2: "a control box for the mapping"): the
+// The control box (docs/paper.md §2: "a control box for the mapping"): the
 // regions, and the selected region's fabric placement, shading, feather and
 // mesh. Every change is an undo step; a slider dragged through many values
 // merges into one.
@@ -36,6 +36,11 @@ class ControlBox : public QWidget {
   void falloff_changed(float px);
 
  private:
+  QGroupBox* build_regions_group();
+  QGroupBox* build_placement_group();
+  QGroupBox* build_shading_group();
+  QGroupBox* build_mesh_group();
+  void connect_edits();
   void refresh();
   void refresh_regions();
   // Editors with a value that a slider and a spin box show together.

@@ -11,8 +11,8 @@ namespace toile::studio {
 ControlMesh mesh_over_region(const RegionShape& shape, float feather_px, int rows, int cols) {
   const cv::Rect2f b = polygon_bounds(shape.outline);
   const float grow = 3.0f * feather_px + 1.0f;
-  return make_grid_mesh(cv::Rect2f(b.x - grow, b.y - grow, b.width + 2 * grow, b.height + 2 * grow),
-                        rows, cols);
+  return make_control_mesh(
+      cv::Rect2f(b.x - grow, b.y - grow, b.width + 2 * grow, b.height + 2 * grow), rows, cols);
 }
 
 RegionSpec make_region(const Polygon& outline, const std::string& name, cv::Size photo_size,

@@ -9,7 +9,7 @@
 #include "studio/image_convert.hpp"
 #include "studio/studio_document.hpp"
 #include "studio/theme.hpp"
-#include "toile/mapping/placement.hpp"
+#include "toile/mapping/fabric_placement.hpp"
 
 namespace toile::studio {
 

@@ -1,5 +1,5 @@
 #pragma once
-// The fabric image window (paper-notes §2): the selected region's fabric as
+// The fabric image window (docs/paper.md §2): the selected region's fabric as
 // it lies on the undeformed source plane (placement applied, tiled), with
 // the source mesh over it, so the designer sees which part of the fabric
 // each mesh cell carries.

@@ -23,6 +23,9 @@
 #include "toile/pattern/garment.hpp"
 
 class QCheckBox;
+class QFormLayout;
+class QGroupBox;
+class QToolBar;
 class QComboBox;
 class QLabel;
 class QProgressBar;
@@ -98,7 +101,16 @@ class FittingWorkspace : public QWidget {
   void piece_fabrics_changed(const toile::studio::PieceFabrics& fabrics);
 
  private:
+  static constexpr const char* kDefaultSample = "sleeveless_dress";
+
   void build_ui();
+  QGroupBox* build_body_group();
+  QGroupBox* build_garment_group();
+  void add_piece_fabric_rows(QFormLayout* garment_form);
+  QGroupBox* build_simulation_group();
+  QGroupBox* build_display_group();
+  QGroupBox* build_export_group();
+  QToolBar* build_view_and_bar();
   // Makes a body off the GUI thread: body_ready() takes it, or its error is
   // shown under `error_title`.
   void make_body(std::function<DrapeBody()> make, const QString& error_title);

@@ -9,6 +9,8 @@
 #include <optional>
 #include <vector>
 
+#include <QAction>
+#include <QKeySequence>
 #include <QMainWindow>
 #include <QTimer>
 
@@ -18,7 +20,6 @@
 #include "studio/studio_document.hpp"
 #include "studio/work_view.hpp"
 
-class QAction;
 class QLabel;
 class QDockWidget;
 class QMenu;
@@ -129,6 +130,24 @@ class MainWindow : public QMainWindow {
                                    const std::filesystem::path& base_dir);
   void build_actions();
   void build_docks();
+  // An action with its icon (none when empty), shortcut and tooltip naming it.
+  QAction* new_action(const QString& icon, const QString& text, const QKeySequence& key);
+  template <typename Slot>
+  QAction* action(const QString& icon, const QString& text, const QKeySequence& key, Slot slot) {
+    QAction* a = new_action(icon, text, key);
+    connect(a, &QAction::triggered, this, slot);
+    return a;
+  }
+  struct ViewActions {
+    QMenu* menu;
+    QList<QAction*> toggles;  // regions, meshes, original, split
+    QList<QAction*> zoom;     // fit, 100%, in, out
+  };
+  QList<QAction*> build_file_menu();
+  QList<QAction*> build_edit_menu();
+  QList<QAction*> build_tools();
+  ViewActions build_view_menu();
+  void add_workspace_switch(QToolBar* top, QMenu* view);
   void request_render(bool preview, const MappingDocument& doc);
   void on_rendered(const RenderResult& result);
   void update_title();

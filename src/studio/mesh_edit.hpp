@@ -1,5 +1,5 @@
 #pragma once
-// Dragging destination points of a control mesh (paper-notes §2.4: "the user
+// Dragging destination points of a control mesh (docs/paper.md §2.4: "the user
 // moves points to make the destination mesh"), singly or a selection together,
 // with an optional soft falloff, refusing moves that would fold the mesh over
 // (§2.2: both passes of the warp need monotone maps).

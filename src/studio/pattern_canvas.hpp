@@ -4,7 +4,7 @@
 // seams (each side drawn with its direction; sides no gather could join in
 // red)
 // and pins. Tools: select and move pieces; draw a piece by clicking grid
-// points in turn (the paper's method, paper-notes §3.1), closed by clicking
+// points in turn (the paper's method, docs/paper.md §3.1), closed by clicking
 // the first point again or Enter (with Shift a point goes where clicked,
 // off the grid: free points); sew by picking a span on one piece and a
 // span on another (two outline vertices each); pin a piece point to a body

@@ -99,6 +99,9 @@ class PatternWorkspace : public QWidget {
   };
   class EditCommand;
 
+  // Undo merge ids.
+  static constexpr int kGrainMerge = 1, kArrangementMerge = 2;
+
   void build_ui();
   // build_ui's parts: the board's toolbar and the side panel's groups.
   QToolBar* build_toolbar();

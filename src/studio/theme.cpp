@@ -86,12 +86,8 @@ QPainterPath path_through(std::initializer_list<QPointF> points, bool closed) {
   return path;
 }
 
-// Draws one icon into a 32 × 32 box with a light stroke.
-void draw(QPainter& p, const QString& name) {
-  const QPen pen(QColor(225, 225, 230), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
-  p.setPen(pen);
-  p.setBrush(Qt::NoBrush);
-  const QColor accent = kAccent.lighter(130);
+// The tools' icons (select, region, mesh and the mesh toggles, snap, pan).
+bool draw_tool_icon(QPainter& p, const QString& name, const QPen& pen, const QColor& accent) {
   if (name == "select") {
     p.setBrush(QColor(225, 225, 230));
     p.drawPath(path_through(
@@ -138,7 +134,15 @@ void draw(QPainter& p, const QString& name) {
       const QPointF tri[] = {a, b, c};
       p.drawPolyline(tri, 3);
     }
-  } else if (name == "new" || name == "open" || name == "save" || name == "export") {
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// The document commands' icons (new, open, save, export, undo, redo).
+bool draw_document_icon(QPainter& p, const QString& name, const QPen& /*pen*/, const QColor& accent) {
+  if (name == "new" || name == "open" || name == "save" || name == "export") {
     if (name == "open") {
       p.drawPath(path_through({{4, 9}, {12, 9}, {14, 12}, {27, 12}, {27, 26}, {4, 26}}, true));
     } else if (name == "save") {
@@ -167,7 +171,15 @@ void draw(QPainter& p, const QString& name) {
     p.drawArc(QRectF(8, 9, 18, 16), 90 * 16, -200 * 16);
     p.drawLine(QPointF(17, 9), QPointF(12, 5));
     p.drawLine(QPointF(17, 9), QPointF(12, 13));
-  } else if (name == "fit") {
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// The view commands' icons (fit, 1:1, zoom, regions, original, split).
+bool draw_view_icon(QPainter& p, const QString& name, const QPen& /*pen*/, const QColor& accent) {
+  if (name == "fit") {
     for (const auto& [x, y, dx, dy] : {std::tuple{5, 5, 1, 1}, std::tuple{27, 5, -1, 1},
                                        std::tuple{5, 27, 1, -1}, std::tuple{27, 27, -1, -1}}) {
       p.drawLine(QPointF(x, y), QPointF(x + 7 * dx, y));
@@ -193,7 +205,19 @@ void draw(QPainter& p, const QString& name) {
     p.drawEllipse(QRectF(4, 9, 24, 14));
     p.setBrush(accent);
     p.drawEllipse(QPointF(16, 16), 4, 4);
-  } else if (name == "simulate") {
+  } else if (name == "split") {
+    p.drawRect(QRectF(4, 6, 24, 20));
+    p.fillRect(QRectF(4, 6, 12, 20), accent);
+    p.drawLine(QPointF(16, 3), QPointF(16, 29));
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// The workspaces' icons (simulate, pattern, fitting).
+bool draw_workspace_icon(QPainter& p, const QString& name, const QPen& pen, const QColor& /*accent*/) {
+  if (name == "simulate") {
     p.setBrush(QColor(225, 225, 230));
     p.drawPath(path_through({{10, 6}, {26, 16}, {10, 26}}, true));
   } else if (name == "pattern") {
@@ -211,10 +235,21 @@ void draw(QPainter& p, const QString& name) {
     p.drawEllipse(QRectF(13, 3, 6, 6));
     p.setBrush(QColor(46, 134, 222, 110));
     p.drawPath(path_through({{11, 11}, {21, 11}, {19, 18}, {25, 28}, {7, 28}, {13, 18}}, true));
-  } else if (name == "split") {
-    p.drawRect(QRectF(4, 6, 24, 20));
-    p.fillRect(QRectF(4, 6, 12, 20), accent);
-    p.drawLine(QPointF(16, 3), QPointF(16, 29));
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// Draws one icon into a 32 × 32 box with a light stroke.
+void draw(QPainter& p, const QString& name) {
+  const QPen pen(QColor(225, 225, 230), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+  p.setPen(pen);
+  p.setBrush(Qt::NoBrush);
+  const QColor accent = kAccent.lighter(130);
+  for (const auto draw_group :
+       {draw_tool_icon, draw_document_icon, draw_view_icon, draw_workspace_icon}) {
+    if (draw_group(p, name, pen, accent)) return;
   }
 }
 

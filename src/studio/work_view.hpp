@@ -1,5 +1,5 @@
 #pragma once
-// The work window (paper-notes §2: "a work window showing the model photo
+// The work window (docs/paper.md §2: "a work window showing the model photo
 // where meshes are created and deformed, paths drawn, mesh warps and 2.5D
 // mapping run"): the photo with the mapped result over it, zoom and pan,
 // and the region, mesh and snap tools. While a vertex or mesh point is
@@ -11,12 +11,23 @@
 
 #include <QGraphicsView>
 #include <QImage>
+#include <QPolygonF>
 #include <opencv2/core.hpp>
 
 #include "studio/render_service.hpp"
 #include "studio/studio_document.hpp"
 
 namespace toile::studio {
+
+/// Photo pixels as Qt points (the view's scene is in photo pixels).
+inline QPointF qt(cv::Point2f p) {
+  return {p.x, p.y};
+}
+inline QPolygonF qt(const Polygon& poly) {
+  QPolygonF out;
+  for (const cv::Point2f& p : poly) out << qt(p);
+  return out;
+}
 
 enum class Tool { kSelect, kRegion, kMesh, kSnap, kPan };
 
@@ -101,6 +112,14 @@ class WorkView : public QGraphicsView {
   void commit_live(const QString& text);
   void draw_image(QPainter* painter, const std::vector<QImage>& levels, double scale,
                   const QRectF& clip) const;
+  struct ToView;
+  void draw_measure(QPainter* painter, const ToView& v) const;
+  void draw_regions(QPainter* painter, const ToView& v) const;
+  void draw_outline_handles(QPainter* painter, const ToView& v) const;
+  void draw_mesh(QPainter* painter, const ToView& v) const;
+  void draw_draft(QPainter* painter, const ToView& v) const;
+  void draw_band(QPainter* painter, const ToView& v) const;
+  void draw_split_line(QPainter* painter, const ToView& v) const;
   void nudge(cv::Point2f delta);
   void delete_at_cursor();
 

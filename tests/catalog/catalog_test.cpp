@@ -23,7 +23,6 @@ namespace {
 
 using test::contains;
 using test::count_files;
-using test::input_error;
 using test::opts;
 using test::write_image;
 
@@ -97,19 +96,19 @@ TEST(Catalog, NewerOrForeignDatabasesAreRefused) {
                           "PRAGMA application_id = 1416587628; PRAGMA user_version = 3;"
                           "CREATE TABLE items (id INTEGER PRIMARY KEY);"),
             "");
-  const std::string newer = input_error([&] { open_catalog(dir.path()); });
+  const std::string newer = toile::test::error_message([&] { open_catalog(dir.path()); });
   EXPECT_TRUE(contains(newer, "schema version 3")) << newer;
   EXPECT_TRUE(contains(newer, "newer than this toile reads (2)")) << newer;
   EXPECT_EQ(test::pragma(dir / "catalog.db", "user_version"), 3);  // left as it was
 
   const toile::test::TempDir other;
   ASSERT_EQ(test::run_sql(other / "catalog.db", "CREATE TABLE photos (x);"), "");
-  const std::string foreign = input_error([&] { open_catalog(other.path()); });
+  const std::string foreign = toile::test::error_message([&] { open_catalog(other.path()); });
   EXPECT_TRUE(contains(foreign, "not a Toile catalog")) << foreign;
 
   const toile::test::TempDir text;
   std::ofstream(text / "catalog.db") << "this is not a database, just some words long enough\n";
-  const std::string junk = input_error([&] { open_catalog(text.path()); });
+  const std::string junk = toile::test::error_message([&] { open_catalog(text.path()); });
   EXPECT_TRUE(contains(junk, "catalog.db")) << junk;
   EXPECT_TRUE(contains(junk, "not a Toile catalog")) << junk;
 }
@@ -167,24 +166,26 @@ TEST(Catalog, NamesAreUniqueWithinAKind) {
   EXPECT_EQ(one.item.name, "look");
   EXPECT_EQ(two.item.name, "look-2");  // a name made from the file is made unique
   // A name given is kept or refused, and nothing is written then.
-  const std::string taken =
-      input_error([&] { catalog->add_photo(write_image(dir / "other.png", 3), opts("look")); });
+  const std::string taken = toile::test::error_message(
+      [&] { catalog->add_photo(write_image(dir / "other.png", 3), opts("look")); });
   EXPECT_TRUE(contains(taken, "photo name 'look' is taken")) << taken;
   EXPECT_EQ(count_files(dir / "cat" / "files"), 2);
-  EXPECT_TRUE(contains(input_error([&] { catalog->add_photo(dir / "other.png", opts("12")); }),
-                       "not digits alone"));
-  EXPECT_TRUE(contains(input_error([&] { catalog->add_photo(dir / "other.png", opts("a b")); }),
-                       "name 'a b'"));
+  EXPECT_TRUE(contains(
+      toile::test::error_message([&] { catalog->add_photo(dir / "other.png", opts("12")); }),
+      "not digits alone"));
+  EXPECT_TRUE(contains(
+      toile::test::error_message([&] { catalog->add_photo(dir / "other.png", opts("a b")); }),
+      "name 'a b'"));
 
   // The same name may be used by another kind; a bare name is then ambiguous.
   catalog->add_fabric(dir / "other.png", opts("look"), {});
   EXPECT_EQ(resolve_item(*catalog, "photo:look").id, one.item.id);
   EXPECT_EQ(resolve_item(*catalog, std::to_string(two.item.id)).name, "look-2");
   EXPECT_EQ(resolve_item(*catalog, "look-2").id, two.item.id);
-  const std::string ambiguous = input_error([&] { resolve_item(*catalog, "look"); });
+  const std::string ambiguous = toile::test::error_message([&] { resolve_item(*catalog, "look"); });
   EXPECT_TRUE(contains(ambiguous, "names 2 items: photo:look")) << ambiguous;
-  EXPECT_TRUE(
-      contains(input_error([&] { resolve_item(*catalog, "nothing"); }), "no item named 'nothing'"));
+  EXPECT_TRUE(contains(toile::test::error_message([&] { resolve_item(*catalog, "nothing"); }),
+                       "no item named 'nothing'"));
 }
 
 TEST(Catalog, BadImagesAreRefusedAndNothingIsStored) {
@@ -217,10 +218,11 @@ TEST(Catalog, BadImagesAreRefusedAndNothingIsStored) {
   };
   std::ofstream(dir / "notes.txt") << "text";
   for (const auto& c : cases) {
-    const std::string photo = input_error([&] { catalog->add_photo(c.file, {}); });
+    const std::string photo = toile::test::error_message([&] { catalog->add_photo(c.file, {}); });
     EXPECT_TRUE(contains(photo, c.file.string())) << photo;
     EXPECT_TRUE(contains(photo, c.reason)) << photo;
-    const std::string fabric = input_error([&] { catalog->add_fabric(c.file, {}, {}); });
+    const std::string fabric =
+        toile::test::error_message([&] { catalog->add_fabric(c.file, {}, {}); });
     EXPECT_TRUE(contains(fabric, c.reason)) << fabric;
   }
   EXPECT_EQ(catalog->list({}).size(), before);
@@ -250,11 +252,13 @@ TEST(Catalog, FabricPropertiesAreCheckedAndKept) {
   FabricData both = wool;
   both.ppcm = 40;
   EXPECT_TRUE(
-      contains(input_error([&] { catalog->add_fabric(swatch, opts("x"), both); }), "not both"));
+      contains(toile::test::error_message([&] { catalog->add_fabric(swatch, opts("x"), both); }),
+               "not both"));
   FabricData limp = wool;
   limp.physics.shear = -1;
-  EXPECT_TRUE(contains(input_error([&] { catalog->add_fabric(swatch, opts("y"), limp); }),
-                       "shear stiffness must be positive"));
+  EXPECT_TRUE(
+      contains(toile::test::error_message([&] { catalog->add_fabric(swatch, opts("y"), limp); }),
+               "shear stiffness must be positive"));
   EXPECT_EQ(catalog->list({.kind = Kind::kFabric, .tag = ""}).size(), fabric_presets().size() + 5);
 }
 
@@ -273,7 +277,8 @@ TEST(Catalog, ProceduralFabricsKeepTheirSpec) {
   EXPECT_TRUE(fs::exists(catalog->thumbnail(item)));
   FabricData bad;
   bad.procedural = "paisley";
-  EXPECT_TRUE(contains(input_error([&] { catalog->add_procedural_fabric({}, bad); }), "paisley"));
+  EXPECT_TRUE(contains(toile::test::error_message([&] { catalog->add_procedural_fabric({}, bad); }),
+                       "paisley"));
   catalog->remove(item.id);
   EXPECT_EQ(count_files(dir / "cat" / "thumbnails"), 0);
 }
@@ -304,7 +309,8 @@ TEST(Catalog, FullTextSearchFindsTitlesTagsAndCompositions) {
   EXPECT_TRUE(find("velvet").empty());
   // Input is never FTS5 syntax.
   EXPECT_EQ(find("\"sand\" OR (NEAR*"), std::vector<std::string>{});
-  EXPECT_TRUE(contains(input_error([&] { catalog->search(" *() ", std::nullopt); }), "no words"));
+  EXPECT_TRUE(contains(toile::test::error_message([&] { catalog->search(" *() ", std::nullopt); }),
+                       "no words"));
   // By kind and tag without full text.
   EXPECT_EQ(names(catalog->list({.kind = std::nullopt, .tag = "Evening"})),
             (std::vector<std::string>{"crepe"}));
@@ -335,7 +341,8 @@ TEST(Catalog, StylesKeepTheirPiecesAndMeasurements) {
 
   write_file_atomically(dir / "broken.json", "{\"garments\": 3}");
   EXPECT_TRUE(
-      contains(input_error([&] { catalog->add_style(dir / "broken.json", {}); }), "broken.json"));
+      contains(toile::test::error_message([&] { catalog->add_style(dir / "broken.json", {}); }),
+               "broken.json"));
   EXPECT_EQ(catalog->list({.kind = Kind::kStyle, .tag = ""}).size(), 2u);
 }
 
@@ -369,7 +376,7 @@ TEST(Catalog, DocumentsFindTheirInputs) {
   EXPECT_EQ(setup.document->inputs[1].item.name, "tshirt");
 
   // An input in use cannot be removed; the document goes first.
-  const std::string in_use = input_error([&] { catalog->remove(model.id); });
+  const std::string in_use = toile::test::error_message([&] { catalog->remove(model.id); });
   EXPECT_TRUE(contains(in_use, "is used by document 'look'")) << in_use;
   catalog->remove(look.id);
   catalog->remove(model.id);
@@ -378,11 +385,13 @@ TEST(Catalog, DocumentsFindTheirInputs) {
   // A reference to a missing item is refused before anything is stored.
   const int files = count_files(dir / "cat" / "files");
   write_file_atomically(dir / "lost.json", R"({"fabric": "fabric:velvet"})");
-  EXPECT_TRUE(contains(input_error([&] { catalog->add_document(dir / "lost.json", {}); }),
-                       "fabric:velvet is not in the catalog"));
+  EXPECT_TRUE(
+      contains(toile::test::error_message([&] { catalog->add_document(dir / "lost.json", {}); }),
+               "fabric:velvet is not in the catalog"));
   write_file_atomically(dir / "typo.json", R"({"fabrik": "fabric:denim"})");
-  EXPECT_TRUE(contains(input_error([&] { catalog->add_document(dir / "typo.json", {}); }),
-                       "unknown key 'fabrik'"));
+  EXPECT_TRUE(
+      contains(toile::test::error_message([&] { catalog->add_document(dir / "typo.json", {}); }),
+               "unknown key 'fabrik'"));
   EXPECT_EQ(count_files(dir / "cat" / "files"), files);
 }
 
@@ -424,8 +433,9 @@ TEST(Catalog, ExportThenImportKeepsTheMetadata) {
   EXPECT_EQ(photos.added.size(), 2u);
   EXPECT_EQ(target->list({.kind = Kind::kPhoto, .tag = ""}).size(), 2u);
   EXPECT_FALSE(import_folder(*target, dir / "out", Kind::kPhoto).added[0].added);
-  EXPECT_TRUE(contains(input_error([&] { import_folder(*target, dir / "out", Kind::kStyle); }),
-                       "photos or fabrics"));
+  EXPECT_TRUE(contains(
+      toile::test::error_message([&] { import_folder(*target, dir / "out", Kind::kStyle); }),
+      "photos or fabrics"));
 }
 
 TEST(Catalog, DefaultFolderFollowsTheEnvironment) {

@@ -11,22 +11,12 @@
 
 #include <opencv2/core.hpp>
 
+#include "test_util.hpp"
 #include "toile/catalog/catalog.hpp"
 #include "toile/error.hpp"
 #include "toile/image/image_io.hpp"
 
 namespace toile::catalog::test {
-
-/// The message of the InputError that `f` throws, or "" when it throws none.
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 inline bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

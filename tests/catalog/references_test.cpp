@@ -15,7 +15,6 @@ namespace toile::catalog {
 namespace {
 
 using test::contains;
-using test::input_error;
 using test::opts;
 using test::write_image;
 
@@ -34,16 +33,18 @@ TEST(CatalogReferences, AnItemOfTheWrongKindOrMissingIsRefused) {
   const fs::path file = referenced_file(*catalog, "photo:model", Kind::kPhoto);
   EXPECT_TRUE(file.is_absolute());
   EXPECT_TRUE(fs::equivalent(file, catalog->file_path(*photo.file)));
-  EXPECT_TRUE(
-      contains(input_error([&] { referenced_item(*catalog, "photo:model", Kind::kFabric); }),
-               "photo:model: names a photo, expected a fabric"));
-  EXPECT_TRUE(contains(input_error([&] { referenced_item(*catalog, "photo:gone", Kind::kPhoto); }),
-                       "no photo named 'gone'"));
-  EXPECT_TRUE(
-      contains(input_error([&] { referenced_file(*catalog, "fabric:denim", Kind::kFabric); }),
-               "fabric:denim: has no file"));
-  EXPECT_TRUE(contains(input_error([&] { referenced_item(*catalog, "model.png", Kind::kPhoto); }),
-                       "not a catalog reference"));
+  EXPECT_TRUE(contains(
+      toile::test::error_message([&] { referenced_item(*catalog, "photo:model", Kind::kFabric); }),
+      "photo:model: names a photo, expected a fabric"));
+  EXPECT_TRUE(contains(
+      toile::test::error_message([&] { referenced_item(*catalog, "photo:gone", Kind::kPhoto); }),
+      "no photo named 'gone'"));
+  EXPECT_TRUE(contains(
+      toile::test::error_message([&] { referenced_file(*catalog, "fabric:denim", Kind::kFabric); }),
+      "fabric:denim: has no file"));
+  EXPECT_TRUE(contains(
+      toile::test::error_message([&] { referenced_item(*catalog, "model.png", Kind::kPhoto); }),
+      "not a catalog reference"));
 }
 
 TEST(CatalogReferences, AnImageFabricGetsItsFileAndTheCatalogsScaleUnlessTheDocumentGivesOne) {
@@ -82,14 +83,15 @@ TEST(CatalogReferences, AProceduralFabricGetsItsSpecAndRefusesAScale) {
   FabricRef scaled = fabric_ref("fabric:stripes");
   scaled.ppcm = 10.0;
   EXPECT_TRUE(
-      contains(input_error([&] { resolve_fabric_ref(*catalog, scaled); }),
+      contains(toile::test::error_message([&] { resolve_fabric_ref(*catalog, scaled); }),
                "fabric:stripes: a procedural fabric (stripes) gives its scale in its spec"));
   // A physical preset has nothing to show.
-  EXPECT_TRUE(
-      contains(input_error([&] { resolve_fabric_ref(*catalog, fabric_ref("fabric:denim")); }),
-               "fabric:denim: has no image (a physical preset)"));
-  EXPECT_TRUE(contains(input_error([&] { resolve_fabric_ref(*catalog, fabric_ref("photo:x")); }),
-                       "names a photo, expected a fabric"));
+  EXPECT_TRUE(contains(
+      toile::test::error_message([&] { resolve_fabric_ref(*catalog, fabric_ref("fabric:denim")); }),
+      "fabric:denim: has no image (a physical preset)"));
+  EXPECT_TRUE(contains(
+      toile::test::error_message([&] { resolve_fabric_ref(*catalog, fabric_ref("photo:x")); }),
+      "names a photo, expected a fabric"));
 }
 
 }  // namespace

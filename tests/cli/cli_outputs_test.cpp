@@ -141,7 +141,8 @@ TEST_F(CliOutputs, DashWritesToStandardOutputAndMessagesGoToStderr) {
 
   // The drape report on standard output is all that goes there.
   const test::CommandResult drape = test::run_command(
-      std::string(TOILE_CLI) + " drape --garment straight_skirt --grid 4 --stop-after arranged -o " +
+      std::string(TOILE_CLI) +
+      " drape --garment straight_skirt --grid 4 --stop-after arranged -o " +
       (dir / "d.glb").string() + " --report - 2>" + (dir / "messages.txt").string());
   ASSERT_EQ(drape.code, 0);
   EXPECT_TRUE(parses_as_json_with(drape.output, "particles")) << drape.output;
@@ -149,8 +150,9 @@ TEST_F(CliOutputs, DashWritesToStandardOutputAndMessagesGoToStderr) {
             std::string::npos);
 
   // The pattern, piped on to another command.
-  const test::CommandResult piped = test::run_command(
-      std::string(TOILE_CLI) + " pattern convert " + pattern_.string() + " - --format json 2>/dev/null | wc -c");
+  const test::CommandResult piped =
+      test::run_command(std::string(TOILE_CLI) + " pattern convert " + pattern_.string() +
+                        " - --format json 2>/dev/null | wc -c");
   EXPECT_EQ(std::stoul(piped.output), fs::file_size(pattern_));
 }
 
@@ -160,8 +162,8 @@ TEST_F(CliOutputs, TwoOutputsOnStandardOutputAreAUsageError) {
   EXPECT_EQ(map.code, 2);
   EXPECT_NE(map.output.find("-o and --report both go to standard output"), std::string::npos)
       << map.output;
-  const test::CommandResult drape = test::run_command(std::string(TOILE_CLI) +
-                                                      " drape -o - --obj - 2>&1");
+  const test::CommandResult drape =
+      test::run_command(std::string(TOILE_CLI) + " drape -o - --obj - 2>&1");
   EXPECT_EQ(drape.code, 2);
   const test::CommandResult folder =
       test::run_command(std::string(TOILE_CLI) + " drape --renders - 2>&1");

@@ -20,7 +20,7 @@ const TriangleMesh& unit_box() {
 }
 
 // One particle through resolve(); returns its corrected position.
-V resolve_one(const BodyCollider& collider, const V& previous, const V& predicted,
+V resolve_one(BodyCollider& collider, const V& previous, const V& predicted,
               const ContactParams& contact) {
   std::vector<V> p = {predicted};
   collider.resolve(std::vector<V>{previous}, p, std::vector<double>{1.0}, contact);
@@ -35,7 +35,7 @@ BodyColliderSettings frictionless() {
 }
 
 TEST(BodyCollider, ParticleThroughAFaceStopsAtTheOffset) {
-  const BodyCollider box(unit_box(), frictionless());
+  BodyCollider box(unit_box(), frictionless());
   // Down through the top face (y = 0.5) at t = 0.5, to 0.2 below it.
   EXPECT_TRUE(resolve_one(box, V(0.1, 0.7, 0.2), V(0.1, 0.3, 0.2), {0.01, 0.0})
                   .isApprox(V(0.1, 0.51, 0.2), 1e-14));
@@ -49,7 +49,7 @@ TEST(BodyCollider, ParticleThroughAFaceStopsAtTheOffset) {
 }
 
 TEST(BodyCollider, ParallelMotionNearTheFace) {
-  const BodyCollider box(unit_box(), frictionless());
+  BodyCollider box(unit_box(), frictionless());
   // Sliding along the top face 2 mm above it with a 5 mm offset: lifted to 5 mm.
   EXPECT_TRUE(resolve_one(box, V(-0.2, 0.502, 0.1), V(0.2, 0.502, 0.1), {0.005, 0.0})
                   .isApprox(V(0.2, 0.505, 0.1), 1e-14));
@@ -62,7 +62,7 @@ TEST(BodyCollider, ParallelMotionNearTheFace) {
 }
 
 TEST(BodyCollider, GrazingEdgesAreHit) {
-  const BodyCollider box(unit_box(), frictionless());
+  BodyCollider box(unit_box(), frictionless());
   // Exactly through the diagonal shared by the top face's two triangles
   // (corners (−.5, .5, −.5) and (.5, .5, .5)).
   EXPECT_TRUE(resolve_one(box, V(0.2, 0.6, 0.2), V(0.2, 0.4, 0.2), {0.01, 0.0})
@@ -76,7 +76,7 @@ TEST(BodyCollider, GrazingEdgesAreHit) {
 TEST(BodyCollider, ParticleRestingAtTheOffsetStays) {
   BodyColliderSettings settings;
   settings.skin_offset = 0.125;
-  const BodyCollider box(unit_box(), settings);
+  BodyCollider box(unit_box(), settings);
   std::vector<V> previous = {V(0.1, 0.75, 0.1), V(0.75, 0.0, 0.2)};  // 0.125 + 0.125 off
   std::vector<V> p = previous;
   const std::vector<double> w = {1.0, 1.0};
@@ -102,7 +102,7 @@ TriangleMesh inclined_box(double degrees) {
 TEST(BodyCollider, StaticFrictionOnAGentleSlope) {
   const double angle = 20.0;  // tan 20° = 0.36 < μ = sqrt(0.5 · 0.5)
   const TriangleMesh mesh = inclined_box(angle);
-  const BodyCollider slope(mesh, BodyColliderSettings{true, 0.5, 0.0});
+  BodyCollider slope(mesh, BodyColliderSettings{true, 0.5, 0.0});
   const V up = Eigen::AngleAxisd(angle * std::numbers::pi / 180.0, V::UnitZ()) * V::UnitY();
   const V rest = 0.5 * up + 0.01 * up;      // on the top face's centre, at the 1 cm offset
   const V fallen = rest + V(0, -0.004, 0);  // gravity over a substep
@@ -112,7 +112,7 @@ TEST(BodyCollider, StaticFrictionOnAGentleSlope) {
 TEST(BodyCollider, KineticFrictionOnASteepSlope) {
   const double angle = 40.0, radians = angle * std::numbers::pi / 180.0;  // tan 40° = 0.84 > 0.5
   const TriangleMesh mesh = inclined_box(angle);
-  const BodyCollider slope(mesh, BodyColliderSettings{true, 0.5, 0.0});
+  BodyCollider slope(mesh, BodyColliderSettings{true, 0.5, 0.0});
   const V up = Eigen::AngleAxisd(radians, V::UnitZ()) * V::UnitY();
   const V rest = 0.51 * up;
   const double drop = 0.004;
@@ -125,7 +125,7 @@ TEST(BodyCollider, KineticFrictionOnASteepSlope) {
 }
 
 TEST(BodyCollider, ParticleStartingInsideIsPushedOut) {
-  const BodyCollider box(unit_box(), frictionless());
+  BodyCollider box(unit_box(), frictionless());
   // 1 cm under the top face, not moving: out through the top.
   EXPECT_TRUE(resolve_one(box, V(0.1, 0.49, 0.0), V(0.1, 0.49, 0.0), {0.005, 0.0})
                   .isApprox(V(0.1, 0.505, 0.0), 1e-14));
@@ -133,13 +133,13 @@ TEST(BodyCollider, ParticleStartingInsideIsPushedOut) {
   EXPECT_EQ(resolve_one(box, V(0.1, 0.4, 0.0), V(0.1, 0.4, 0.0), {0.005, 0.0}), V(0.1, 0.4, 0.0));
   BodyColliderSettings deep = frictionless();
   deep.inside_search = 0.2;
-  const BodyCollider searching(unit_box(), deep);
+  BodyCollider searching(unit_box(), deep);
   EXPECT_TRUE(resolve_one(searching, V(0.1, 0.4, 0.0), V(0.1, 0.4, 0.0), {0.005, 0.0})
                   .isApprox(V(0.1, 0.505, 0.0), 1e-14));
 }
 
 TEST(BodyCollider, FixedParticlesAndBadSettings) {
-  const BodyCollider box(unit_box(), frictionless());
+  BodyCollider box(unit_box(), frictionless());
   std::vector<V> p = {V(0, 0.4, 0)};
   box.resolve(std::vector<V>{V(0, 0.6, 0)}, p, std::vector<double>{0.0}, {0.01, 0.0});
   EXPECT_EQ(p[0], V(0, 0.4, 0));
@@ -157,7 +157,7 @@ double box_distance(const V& p) {
 }
 
 TEST(BodyCollider, SignedDistanceMatchesTheBoxAndTheSphere) {
-  const BodyCollider box(unit_box());
+  BodyCollider box(unit_box());
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-0.7, 0.7);
   int inside = 0;
@@ -175,7 +175,7 @@ TEST(BodyCollider, SignedDistanceMatchesTheBoxAndTheSphere) {
   // mesh lies between the sphere and the nearest of its face planes.
   const double r = 0.3;
   const TriangleMesh mesh = test::icosphere(4, r);
-  const BodyCollider sphere(mesh);
+  BodyCollider sphere(mesh);
   double chord = 0.0;
   for (const auto& t : mesh.triangles) {
     const V& a = mesh.positions[static_cast<std::size_t>(t[0])];
@@ -205,7 +205,7 @@ void expect_octree_equals_brute_force(const TriangleMesh& mesh, int particles, i
   BodyColliderSettings fast;
   BodyColliderSettings brute;
   brute.use_octree = false;
-  const BodyCollider octree(mesh, fast), reference(mesh, brute);
+  BodyCollider octree(mesh, fast), reference(mesh, brute);
   EXPECT_GE(octree.octree().depth(), min_depth);
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> u(0.0, 1.0);

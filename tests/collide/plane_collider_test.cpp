@@ -10,7 +10,7 @@ namespace {
 using V = Eigen::Vector3d;
 
 TEST(PlaneCollider, LiftsParticlesOntoTheOffsetSurface) {
-  const PlaneCollider floor(0.5);
+  PlaneCollider floor(0.5);
   const std::vector<V> previous = {V(0, 0.6, 0), V(1, 0.6, 0), V(2, 0.6, 0)};
   std::vector<V> predicted = {V(0, 0.45, 0), V(1, 0.55, 0), V(2, 0.3, 0)};
   const std::vector<double> w = {1.0, 1.0, 0.0};
@@ -21,7 +21,7 @@ TEST(PlaneCollider, LiftsParticlesOntoTheOffsetSurface) {
 }
 
 TEST(PlaneCollider, StaticFrictionHoldsShortSlides) {
-  const PlaneCollider floor(0.0);
+  PlaneCollider floor(0.0);
   const std::vector<V> previous = {V(0, 0.0, 0)};
   // Penetration 0.1, friction 0.5: slides shorter than 0.05 are cancelled.
   std::vector<V> predicted = {V(0.03, -0.1, 0.02)};
@@ -30,7 +30,7 @@ TEST(PlaneCollider, StaticFrictionHoldsShortSlides) {
 }
 
 TEST(PlaneCollider, KineticFrictionShortensLongSlides) {
-  const PlaneCollider floor(0.0);
+  PlaneCollider floor(0.0);
   const std::vector<V> previous = {V(0, 0.0, 0)};
   // Slide (0.3, 0.4): length 0.5; friction · depth = 0.5 · 0.1 = 0.05 off it.
   std::vector<V> predicted = {V(0.3, -0.1, 0.4)};

@@ -16,7 +16,7 @@
 #include "toile/drape/body.hpp"
 #include "toile/drape/body_map.hpp"
 #include "toile/drape/body_parts.hpp"
-#include "toile/drape/placement.hpp"
+#include "toile/drape/body_placement.hpp"
 #include "toile/drape/reference_bodies.hpp"
 #include "toile/error.hpp"
 #include "toile/pattern/garmentcode.hpp"

@@ -79,7 +79,7 @@ TEST(BodyMeasurements, ComeFromTheLandmarks) {
 // Every sample starts outside the avatar: front pieces in front of it and
 // back pieces behind (on average: a wide hem wraps round the sides), sleeves
 // beside the arms.
-TEST(Placement, SamplesStartOutsideTheAvatar) {
+TEST(BodyPlacement, SamplesStartOutsideTheAvatar) {
   const BodyCollider& collider = avatar_collider();
   for (const std::string& name : sample_garment_names()) {
     const Garment g = make_sample_garment(name);
@@ -111,7 +111,7 @@ TEST(Placement, SamplesStartOutsideTheAvatar) {
   }
 }
 
-TEST(Placement, ConstraintPointsStartAtTheirLandmarksHeight) {
+TEST(BodyPlacement, ConstraintPointsStartAtTheirLandmarksHeight) {
   const Garment g = make_sample_garment("straight_skirt");
   const BodyPlacement placement = place_on_body(g, avatar(), avatar_collider());
   for (const ConstraintPoint& c : g.constraints) {
@@ -121,7 +121,7 @@ TEST(Placement, ConstraintPointsStartAtTheirLandmarksHeight) {
   }
 }
 
-TEST(Placement, RefusesPiecesItCannotPlace) {
+TEST(BodyPlacement, RefusesPiecesItCannotPlace) {
   // No arrangement, and a name that says no arm.
   Garment tee = make_sample_garment("tshirt");
   tee.pieces[2].arrangement.reset();
@@ -142,7 +142,7 @@ TEST(Placement, RefusesPiecesItCannotPlace) {
   }
 }
 
-TEST(Placement, KeepsThePatternsOwnPlacementOnlyWhenItLandsOnTheBody) {
+TEST(BodyPlacement, KeepsThePatternsOwnPlacementOnlyWhenItLandsOnTheBody) {
   Garment g = make_sample_garment("straight_skirt");
   // Both pieces hung flat, 40 cm apart, at the hips' height in front of
   // and behind the body, as a GarmentCode pattern would place them.

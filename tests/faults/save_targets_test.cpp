@@ -32,12 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string error_of(const std::function<void()>& save) {
-  try {
-    save();
-    return "";
-  } catch (const OutputError& e) {
-    return e.what();
-  }
+  return test::error_message<OutputError>(save);
 }
 
 TEST(SaveTargets, EveryKindOfFileTreatsEveryTargetAsItIs) {

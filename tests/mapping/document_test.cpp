@@ -10,12 +10,7 @@ namespace toile {
 namespace {
 
 std::string error_of(std::string_view xml) {
-  try {
-    parse_mapping_document(xml, "doc.xml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message([&] { parse_mapping_document(xml, "doc.xml"); });
 }
 
 TEST(MappingDocument, RoundTripsExactlyThroughXml) {

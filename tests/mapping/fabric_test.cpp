@@ -4,7 +4,7 @@
 
 #include "toile/error.hpp"
 #include "toile/mapping/fabric.hpp"
-#include "toile/mapping/placement.hpp"
+#include "toile/mapping/fabric_placement.hpp"
 #include "toile/mapping/procedural_fabric.hpp"
 
 namespace toile {
@@ -96,8 +96,8 @@ TEST(FabricTexture, ReplaceModeTexelsCarryChromaticityAndIntensity) {
   EXPECT_EQ(b, cv::Vec4f(1, 1, 1, 0));
 }
 
-TEST(Placement, ScaleRotationAndOffsetMapPhotoPixelsToTexels) {
-  Placement p;
+TEST(FabricPlacement, ScaleRotationAndOffsetMapPhotoPixelsToTexels) {
+  FabricPlacement p;
   p.px_per_cm = 10;  // 10 photo pixels show 1 cm
   const cv::Point2d origin(100, 50);
   auto apply = [](const cv::Matx23d& a, cv::Point2d q) {

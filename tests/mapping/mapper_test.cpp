@@ -25,7 +25,7 @@ RegionSpec aligned_square(ShadingMode mode) {
   r.shape.outline = {{20, 20}, {80, 20}, {80, 80}, {20, 80}};
   r.placement.px_per_cm = 40;  // = the fabric's texels per cm
   r.shading = {mode, 1.0f, 0.0f, 0.9f};
-  r.source_mesh = make_grid_mesh(cv::Rect2f(0, 0, 100, 100), 3, 3);
+  r.source_mesh = make_control_mesh(cv::Rect2f(0, 0, 100, 100), 3, 3);
   r.dest_mesh = r.source_mesh;
   r.method = WarpMethod::kInverseBilinear;
   return r;
@@ -88,11 +88,9 @@ TEST(Mapper, RatioModeShowsTheFabricAsIsWherePhotoIsAtItsReferenceLevel) {
   FabricSet fabrics{{"f", FabricImage{fabric_img, 40, 40}}};
   Mapper mapper(photo);
   const cv::Mat out = mapper.render({aligned_square(ShadingMode::kRatio)}, fabrics);
-  cv::Mat diff;
-  cv::absdiff(out(cv::Rect(25, 25, 50, 50)), fabric_img(cv::Rect(25, 25, 50, 50)), diff);
-  double worst = 0;
-  cv::minMaxLoc(diff.reshape(1), nullptr, &worst);
-  EXPECT_LE(worst, 1.0);
+  EXPECT_LE(
+      cv::norm(out(cv::Rect(25, 25, 50, 50)), fabric_img(cv::Rect(25, 25, 50, 50)), cv::NORM_INF),
+      1.0);
 }
 
 TEST(Mapper, TheFabricStartsAtTheSourceMeshsTopLeftCorner) {
@@ -104,15 +102,13 @@ TEST(Mapper, TheFabricStartsAtTheSourceMeshsTopLeftCorner) {
   FabricSet fabrics{{"f", FabricImage{fabric_img, 40, 40}}};
   RegionSpec r = aligned_square(ShadingMode::kRatio);
   r.shape.outline = {{40, 30}, {100, 30}, {100, 100}, {40, 100}};
-  r.source_mesh = make_grid_mesh(cv::Rect2f(37, 21, 80, 90), 3, 3);
+  r.source_mesh = make_control_mesh(cv::Rect2f(37, 21, 80, 90), 3, 3);
   r.dest_mesh = r.source_mesh;
   Mapper mapper(photo);
   const cv::Mat out = mapper.render({r}, fabrics);
-  cv::Mat diff;
-  cv::absdiff(out(cv::Rect(45, 35, 50, 60)), fabric_img(cv::Rect(45 - 37, 35 - 21, 50, 60)), diff);
-  double worst = 0;
-  cv::minMaxLoc(diff.reshape(1), nullptr, &worst);
-  EXPECT_LE(worst, 1.0);
+  EXPECT_LE(cv::norm(out(cv::Rect(45, 35, 50, 60)), fabric_img(cv::Rect(45 - 37, 35 - 21, 50, 60)),
+                     cv::NORM_INF),
+            1.0);
 }
 
 TEST(Mapper, LuminosityModeGivesTheFabricsMeanLumaWherePhotoIsAtItsReference) {
@@ -147,7 +143,7 @@ TEST(Mapper, GlossAddsThePartAboveTheDiffuseLevel) {
   FabricSet fabrics{{"f", solid_fabric({60, 60, 60})}};
   RegionSpec matte = aligned_square(ShadingMode::kRatio);
   matte.shape.outline = {{40, 40}, {360, 40}, {360, 360}, {40, 360}};
-  matte.source_mesh = make_grid_mesh(cv::Rect2f(0, 0, 400, 400), 3, 3);
+  matte.source_mesh = make_control_mesh(cv::Rect2f(0, 0, 400, 400), 3, 3);
   matte.dest_mesh = matte.source_mesh;
   RegionSpec glossy = matte;
   glossy.shading.gloss = 1.0f;
@@ -275,7 +271,7 @@ TEST(Mapper, MapsARealFabricOntoARealPhoto) {
   RegionSpec r;
   r.fabric_id = "checks";
   r.shape.outline = {{300, 400}, {470, 400}, {480, 600}, {290, 600}};
-  r.source_mesh = make_grid_mesh(polygon_bounds(r.shape.outline), 4, 4);
+  r.source_mesh = make_control_mesh(polygon_bounds(r.shape.outline), 4, 4);
   r.dest_mesh = r.source_mesh;
   Mapper mapper(photo);
   MappingStats stats;

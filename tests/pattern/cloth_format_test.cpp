@@ -13,12 +13,7 @@ namespace toile {
 namespace {
 
 std::string error_of(std::string_view text) {
-  try {
-    parse_cloth(text, "g.cloth");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message([&] { parse_cloth(text, "g.cloth"); });
 }
 
 // The paper's Table 1 fields only, positionally, with no keywords or header:
@@ -83,7 +78,7 @@ TEST(ClothFormat, ConversionKeepsParticlesSeamsAndLengths) {
   const ClothGarment cloth = garment_to_cloth(dress, h);
   for (std::size_t k = 0; k < dress.pieces.size(); ++k) {
     const PieceMesh direct = discretize_piece(dress.pieces[k], h);
-    const PieceMesh via = build_grid_mesh(cloth_piece_nodes(cloth.pieces[k], h), h);
+    const PieceMesh via = build_piece_mesh(cloth_piece_nodes(cloth.pieces[k], h), h);
     EXPECT_EQ(via.positions.size(), direct.positions.size());
     // A .cloth has its nodes, not its outline: the slivers of three outline
     // nodes across a concave corner (the waist's notch), which the outline

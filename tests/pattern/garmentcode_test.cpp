@@ -27,12 +27,7 @@ const Piece& piece_named(const Garment& g, const std::string& name) {
 }
 
 std::string error_of(std::string_view text) {
-  try {
-    import_garmentcode(text, "gc.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_message([&] { import_garmentcode(text, "gc.json"); });
 }
 
 // The outline's bounding box: {lowest x and y, highest x and y}.

@@ -58,12 +58,7 @@ Garment minimal_garment() {
 }
 
 std::string error_of(std::string_view text) {
-  try {
-    parse_pattern_json(text, "t.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_message([&] { parse_pattern_json(text, "t.json"); });
 }
 
 // A minimal valid file with `piece` as its only piece's JSON.

@@ -5,8 +5,8 @@
 
 #include <Eigen/Geometry>
 
-#include "toile/sim/cloth_solver.hpp"
 #include "test_util.hpp"
+#include "toile/sim/cloth_solver.hpp"
 #include "toile/sim/grid_cloth.hpp"
 
 namespace toile {
@@ -47,7 +47,7 @@ Drape drape(Integrator integrator, double seconds) {
     settings.substeps = static_cast<int>(std::ceil(settings.time_step / (0.5 * limit)));
   }
   ClothSolver solver(m, f, settings);
-  const PlaneCollider floor(0.0);
+  PlaneCollider floor(0.0);
   solver.add_collider(floor);
   for (int i = 0; i < static_cast<int>(seconds / settings.time_step); ++i) {
     EXPECT_TRUE(solver.step().ok());

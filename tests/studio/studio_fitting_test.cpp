@@ -271,7 +271,7 @@ class StudioFittingTest : public QObject {
     // simulation and the rendering run on threads of their own at lower
     // priorities and never hold anything the GUI thread waits for. Asserted:
     // 99% of the gaps under 100 ms; and, the bounds that held in every run
-    // on the two-core build VM (README, Toile Studio: Responsiveness), every
+    // on the two-core build VM (docs/studio.md, Responsiveness), every
     // gap less the GUI thread's wait for a CPU under 150 ms and the GUI
     // thread's own CPU time between two ticks under 150 ms. Every gap under
     // 100 ms, as the issue says, held in 15 of 17 runs at load 4–6

@@ -112,7 +112,7 @@ TEST(MeshEdit, FalloffWeightIsSmoothAndBounded) {
 }
 
 TEST(MeshEdit, DragMovesTheSelectionAndNeighboursByFalloff) {
-  const ControlMesh start = make_grid_mesh(cv::Rect2f(0, 0, 400, 400), 5, 5);  // 100 px apart
+  const ControlMesh start = make_control_mesh(cv::Rect2f(0, 0, 400, 400), 5, 5);  // 100 px apart
   const cv::Point2f delta(10, -6);
   const MeshDrag single = drag_mesh_points(start, {12}, delta, 0, false);
   EXPECT_FALSE(single.refused);
@@ -130,7 +130,7 @@ TEST(MeshEdit, DragMovesTheSelectionAndNeighboursByFalloff) {
 }
 
 TEST(MeshEdit, FoldOverIsRefusedAndThePointStopsShort) {
-  const ControlMesh start = make_grid_mesh(cv::Rect2f(0, 0, 400, 400), 5, 5);
+  const ControlMesh start = make_control_mesh(cv::Rect2f(0, 0, 400, 400), 5, 5);
   // Point (2, 2) dragged 150 px right would pass (2, 3), 100 px to its right.
   const MeshDrag drag = drag_mesh_points(start, {12}, {150, 0}, 0, false);
   EXPECT_TRUE(drag.refused);
@@ -145,7 +145,7 @@ TEST(MeshEdit, FoldOverIsRefusedAndThePointStopsShort) {
 }
 
 TEST(MeshEdit, PickingPoints) {
-  const ControlMesh m = make_grid_mesh(cv::Rect2f(0, 0, 100, 100), 3, 3);
+  const ControlMesh m = make_control_mesh(cv::Rect2f(0, 0, 100, 100), 3, 3);
   EXPECT_EQ(nearest_point(m, {52, 49}, 5), 4);
   EXPECT_EQ(nearest_point(m, {25, 25}, 5), -1);
   EXPECT_EQ(points_in_rect(m, cv::Rect2f(-1, -1, 60, 60)), (std::vector<int>{0, 1, 3, 4}));

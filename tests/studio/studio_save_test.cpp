@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <QApplication>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
-#include <gtest/gtest.h>
 
 #include "save_targets.hpp"
 #include "studio/image_convert.hpp"
@@ -96,7 +96,9 @@ TEST(StudioSavePng, TreatsEveryTargetAsItIs) {
                                     return std::string(e.what());
                                   }
                                 },
-                                [](const std::string& b) { return decodes_to_size(b, {40, 30}); }};
+                                [](const std::string& b) {
+                                  return decodes_to_size(b, {40, 30});
+                                }};
   test::expect_every_target_handled(writer);
 }
 

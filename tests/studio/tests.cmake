@@ -17,7 +17,7 @@ set_tests_properties(studio_gui_tests PROPERTIES TIMEOUT 300 ENVIRONMENT
 
 # The window as a user sees it: toile-studio --screenshot under a virtual X
 # server, then checks of the picture.
-toile_module_test(studio_screenshot_tests LIBRARIES toile::core
+toile_module_test(studio_screenshot_tests LIBRARIES toile_image
                   SOURCES studio/studio_screenshot_test.cpp)
 target_compile_definitions(studio_screenshot_tests PRIVATE
   TOILE_STUDIO="$<TARGET_FILE:toile-studio>"

@@ -8,7 +8,7 @@ namespace toile {
 namespace {
 
 TEST(ControlMesh, GridSpansTheRectangle) {
-  const ControlMesh m = make_grid_mesh(cv::Rect2f(10, 20, 300, 100), 3, 4);
+  const ControlMesh m = make_control_mesh(cv::Rect2f(10, 20, 300, 100), 3, 4);
   ASSERT_EQ(m.points.size(), 12u);
   EXPECT_EQ(m.at(0, 0), cv::Point2f(10, 20));
   EXPECT_EQ(m.at(2, 3), cv::Point2f(310, 120));
@@ -18,7 +18,7 @@ TEST(ControlMesh, GridSpansTheRectangle) {
 }
 
 TEST(ControlMesh, ReportsTheCellOfAFoldOver) {
-  ControlMesh m = make_grid_mesh(cv::Rect2f(0, 0, 300, 300), 4, 4);
+  ControlMesh m = make_control_mesh(cv::Rect2f(0, 0, 300, 300), 4, 4);
   m.at(1, 2).x = m.at(1, 1).x - 5;  // crosses its left neighbour along row 1
   auto f = find_fold_over(m, false);
   ASSERT_TRUE(f.has_value());
@@ -27,7 +27,7 @@ TEST(ControlMesh, ReportsTheCellOfAFoldOver) {
   EXPECT_EQ(f->col, 1);
   EXPECT_NE(f->describe().find("row 1, column 1"), std::string::npos);
 
-  m = make_grid_mesh(cv::Rect2f(0, 0, 300, 300), 4, 4);
+  m = make_control_mesh(cv::Rect2f(0, 0, 300, 300), 4, 4);
   m.at(3, 0).y = m.at(2, 0).y;  // touches the point above it
   f = find_fold_over(m, false);
   ASSERT_TRUE(f.has_value());
@@ -37,7 +37,7 @@ TEST(ControlMesh, ReportsTheCellOfAFoldOver) {
 }
 
 TEST(ControlMesh, ConcaveCellsAreRefusedOnlyWhenConvexityIsRequired) {
-  ControlMesh m = make_grid_mesh(cv::Rect2f(0, 0, 100, 100), 2, 2);
+  ControlMesh m = make_control_mesh(cv::Rect2f(0, 0, 100, 100), 2, 2);
   // Pull the bottom-right corner deep inside: rows and columns stay ordered,
   // the cell becomes a dart (concave at that corner).
   m.at(1, 1) = {30, 30};
@@ -48,7 +48,7 @@ TEST(ControlMesh, ConcaveCellsAreRefusedOnlyWhenConvexityIsRequired) {
 }
 
 TEST(ControlMesh, NonFiniteAndMalformedMeshesAreInvalid) {
-  ControlMesh m = make_grid_mesh(cv::Rect2f(0, 0, 100, 100), 3, 3);
+  ControlMesh m = make_control_mesh(cv::Rect2f(0, 0, 100, 100), 3, 3);
   m.at(1, 1).x = std::nanf("");
   EXPECT_TRUE(find_fold_over(m, false).has_value());
   ControlMesh short_mesh{3, 3, {{0, 0}}};

@@ -32,7 +32,7 @@ TEST(InverseBilinear, InvertsEquationOneOnRandomConvexCells) {
 TEST(InverseBilinear, AKnownBilinearCellGivesTheHandComputedPoint) {
   // Destination: the axis-aligned cell [0,100]×[0,50], so a pixel's cell
   // position is known: x = px/100, y = py/50. Source: a skewed quad.
-  const ControlMesh dst = make_grid_mesh(cv::Rect2f(0, 0, 100, 50), 2, 2);
+  const ControlMesh dst = make_control_mesh(cv::Rect2f(0, 0, 100, 50), 2, 2);
   // Row-major: top-left, top-right, bottom-left, bottom-right.
   const ControlMesh src{2, 2, {{10, 10}, {60, 20}, {0, 60}, {70, 90}}};
   const SamplingMap map = inverse_bilinear_sampling_map(src, dst, cv::Rect(0, 0, 100, 50));
@@ -47,7 +47,7 @@ TEST(InverseBilinear, AKnownBilinearCellGivesTheHandComputedPoint) {
 }
 
 TEST(InverseBilinear, IdentityTranslationAndAffineMapsAreExact) {
-  const ControlMesh src = make_grid_mesh(cv::Rect2f(20, 30, 200, 160), 5, 6);
+  const ControlMesh src = make_control_mesh(cv::Rect2f(20, 30, 200, 160), 5, 6);
   const cv::Matx23f maps[] = {
       {1, 0, 0, 0, 1, 0},                  // identity
       {1, 0, 10.3f, 0, 1, -4.2f},          // translation

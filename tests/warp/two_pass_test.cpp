@@ -28,7 +28,7 @@ float affine_map_error(const SamplingMap& map, const cv::Matx23f& a) {
 }
 
 TEST(TwoPassWarp, IdentityTranslationAndAffineMapsAreExact) {
-  const ControlMesh src = make_grid_mesh(cv::Rect2f(20, 30, 200, 160), 5, 6);
+  const ControlMesh src = make_control_mesh(cv::Rect2f(20, 30, 200, 160), 5, 6);
   const cv::Matx23f maps[] = {
       {1, 0, 0, 0, 1, 0},
       {1, 0, 10.3f, 0, 1, -4.2f},
@@ -46,7 +46,7 @@ TEST(TwoPassWarp, IdentityTranslationAndAffineMapsAreExact) {
 
 TEST(TwoPassWarp, MapsOfOffsetRectanglesMatchTheFullMap) {
   // The mapper asks for the map of a region's rectangle, not of the photo.
-  const ControlMesh src = make_grid_mesh(cv::Rect2f(20, 30, 200, 160), 4, 5);
+  const ControlMesh src = make_control_mesh(cv::Rect2f(20, 30, 200, 160), 4, 5);
   const ControlMesh dst = test::gently_deformed(src, 10.0f, 9);
   for (Interpolation interp : {Interpolation::kLinear, Interpolation::kMonotoneCubic}) {
     const SamplingMap full = two_pass_sampling_map(src, dst, cv::Rect(0, 0, 260, 220), interp);
@@ -63,8 +63,8 @@ TEST(TwoPassWarp, MapsOfOffsetRectanglesMatchTheFullMap) {
 }
 
 TEST(TwoPassWarp, CoverageIsOneInsideZeroOutsideAndFractionalOnTheEdge) {
-  const ControlMesh src = make_grid_mesh(cv::Rect2f(10, 10, 50, 40), 3, 3);
-  const ControlMesh dst = make_grid_mesh(cv::Rect2f(20.5f, 15.25f, 50, 40), 3, 3);
+  const ControlMesh src = make_control_mesh(cv::Rect2f(10, 10, 50, 40), 3, 3);
+  const ControlMesh dst = make_control_mesh(cv::Rect2f(20.5f, 15.25f, 50, 40), 3, 3);
   const SamplingMap map =
       two_pass_sampling_map(src, dst, cv::Rect(0, 0, 100, 80), Interpolation::kLinear);
   EXPECT_FLOAT_EQ(map.coverage.at<float>(30, 40), 1.0f);
@@ -76,8 +76,8 @@ TEST(TwoPassWarp, CoverageIsOneInsideZeroOutsideAndFractionalOnTheEdge) {
 
 TEST(TwoPassWarp, MinifyingACheckerboardAveragesInsteadOfAliasing) {
   const cv::Mat board = test::checkerboard({400, 400}, 2);
-  const ControlMesh src = make_grid_mesh(cv::Rect2f(0, 0, 400, 400), 3, 3);
-  const ControlMesh dst = make_grid_mesh(cv::Rect2f(0, 0, 100, 100), 3, 3);  // 4× smaller
+  const ControlMesh src = make_control_mesh(cv::Rect2f(0, 0, 400, 400), 3, 3);
+  const ControlMesh dst = make_control_mesh(cv::Rect2f(0, 0, 100, 100), 3, 3);  // 4× smaller
   const cv::Mat out =
       two_pass_mesh_warp(board, {0, 0}, src, dst, cv::Rect(0, 0, 100, 100), Interpolation::kLinear);
   cv::Mat value;
@@ -89,7 +89,7 @@ TEST(TwoPassWarp, MinifyingACheckerboardAveragesInsteadOfAliasing) {
 }
 
 TEST(TwoPassWarp, AgreesWithTheInverseBilinearWarpOnADeformedMesh) {
-  const ControlMesh src = make_grid_mesh(cv::Rect2f(0, 0, 320, 240), 5, 5);
+  const ControlMesh src = make_control_mesh(cv::Rect2f(0, 0, 320, 240), 5, 5);
   const ControlMesh dst = test::gently_deformed(src, 12.0f, 11);
   ASSERT_FALSE(find_fold_over(dst, true).has_value());
   const cv::Rect roi(0, 0, 320, 240);
@@ -120,7 +120,7 @@ TEST(TwoPassWarp, CoordinateMapEqualsTheGenericWarpOfACoordinateImage) {
   // two_pass_sampling_map computes the warp of the source plane's own
   // coordinates directly; warping an image of those coordinates with the
   // general two-pass warp must give the same map.
-  const ControlMesh src = make_grid_mesh(cv::Rect2f(4, 6, 300, 220), 5, 6);
+  const ControlMesh src = make_control_mesh(cv::Rect2f(4, 6, 300, 220), 5, 6);
   const ControlMesh dst = test::gently_deformed(src, 14.0f, 5);
   const cv::Rect roi(0, 0, 320, 240);
   for (Interpolation interp : {Interpolation::kLinear, Interpolation::kMonotoneCubic}) {
@@ -150,7 +150,7 @@ TEST(TwoPassWarp, WarpsAnImageSoSourceMeshPointsLandOnDestinationPoints) {
   // destination point.
   cv::Mat img(200, 200, CV_32FC1, cv::Scalar(0));
   cv::circle(img, {100, 100}, 3, cv::Scalar(1), cv::FILLED);
-  const ControlMesh src = make_grid_mesh(cv::Rect2f(0.5f, 0.5f, 200, 200), 3, 3);
+  const ControlMesh src = make_control_mesh(cv::Rect2f(0.5f, 0.5f, 200, 200), 3, 3);
   ControlMesh dst = src;
   dst.at(1, 1) = {130.5f, 80.5f};
   const cv::Mat out = two_pass_mesh_warp(img, {0, 0}, src, dst, cv::Rect(0, 0, 200, 200),

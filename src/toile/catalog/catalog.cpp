@@ -14,6 +14,11 @@ constexpr std::array<Kind, 4> kKinds = {Kind::kPhoto, Kind::kFabric, Kind::kStyl
 
 }  // namespace
 
+std::string describe(const Item& item) {
+  return std::string(to_string(item.kind)) + " '" + item.name + "' (#" + std::to_string(item.id) +
+         ")";
+}
+
 std::string_view to_string(Kind kind) {
   switch (kind) {
     case Kind::kPhoto:

@@ -109,6 +109,9 @@ struct Item {
   std::vector<ItemHandle> used_by;       ///< the documents that use it
 };
 
+/// "fabric 'denim' (#12)": an item as messages name it.
+std::string describe(const Item& item);
+
 /// What an add records besides the file.
 struct AddOptions {
   std::string name;   ///< empty: made from the file name (with -2, -3… when taken)

@@ -4,8 +4,12 @@
 // instead of failing when a read turns into a write), the busy timeout
 // waits for the lock, and a transaction still refused after that is run
 // again a few times before the user hears of it.
-
-#include <sqlite3.h>
+//
+// Over 600 lines for one reason: it is one class, SqliteCatalog, whose
+// operations (add, list, search, find, remove, thumbnails) share its
+// connection, its prepared statements and its file store; the SQLite layer
+// (sqlite_connection.hpp), the schema (sqlite_schema.cpp) and check/repair
+// (sqlite_check.cpp) are apart.
 
 #include <cctype>
 #include <chrono>
@@ -16,6 +20,8 @@
 #include "toile/catalog/catalog.hpp"
 #include "toile/catalog/file_store.hpp"
 #include "toile/catalog/ingest.hpp"
+#include "toile/catalog/sqlite_check.hpp"
+#include "toile/catalog/sqlite_connection.hpp"
 #include "toile/catalog/sqlite_schema.hpp"
 #include "toile/error.hpp"
 #include "toile/image/image_io.hpp"
@@ -26,193 +32,8 @@ namespace fs = std::filesystem;
 namespace toile::catalog {
 namespace {
 
-constexpr int kBusyTimeoutMs = 5000;
-// Attempts of a transaction refused for a busy database, after the busy
-// timeout each: about half a minute in all.
-constexpr int kBusyAttempts = 6;
-// A temporary file younger than this may belong to an add still writing.
-constexpr auto kStaleTempAge = std::chrono::minutes(1);
-
-// The database was locked for longer than the busy timeout.
-struct Busy : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-[[noreturn]] void raise(sqlite3* db, int rc, const std::string& where) {
-  const std::string message = where + ": " + sqlite3_errmsg(db);
-  switch (rc & 0xff) {
-    case SQLITE_BUSY:
-    case SQLITE_LOCKED:
-      throw Busy(message);
-    case SQLITE_NOTADB:
-    case SQLITE_CORRUPT:
-      throw InputError(where + ": not a Toile catalog, or a damaged one (" + sqlite3_errmsg(db) +
-                       ")");
-    default:
-      throw OutputError(message);
-  }
-}
-
-// A prepared statement, kept for the connection's life.
-class Statement {
- public:
-  Statement(sqlite3* db, const char* sql, const std::string& where) : db_(db), where_(where) {
-    const int rc = sqlite3_prepare_v3(db, sql, -1, SQLITE_PREPARE_PERSISTENT, &stmt_, nullptr);
-    if (rc != SQLITE_OK) raise(db, rc, where);
-  }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-
-  sqlite3* db() const { return db_; }
-  sqlite3_stmt* get() const { return stmt_; }
-  const std::string& where() const { return where_; }
-
- private:
-  sqlite3* db_;
-  sqlite3_stmt* stmt_ = nullptr;
-  const std::string& where_;
-};
-
-// One use of a statement: bind, step, read columns; reset on destruction so
-// that it holds no lock.
-class Query {
- public:
-  explicit Query(Statement& s) : s_(s) {}
-  ~Query() {
-    sqlite3_reset(s_.get());
-    sqlite3_clear_bindings(s_.get());
-  }
-  Query(const Query&) = delete;
-  Query& operator=(const Query&) = delete;
-
-  Query& bind(int i, std::int64_t v) { return check(sqlite3_bind_int64(s_.get(), i, v)); }
-  Query& bind(int i, double v) { return check(sqlite3_bind_double(s_.get(), i, v)); }
-  Query& bind(int i, std::string_view v) {
-    return check(
-        sqlite3_bind_text(s_.get(), i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
-  }
-  Query& bind(int i, std::optional<double> v) {
-    return v ? bind(i, *v) : check(sqlite3_bind_null(s_.get(), i));
-  }
-  Query& bind_null(int i) { return check(sqlite3_bind_null(s_.get(), i)); }
-
-  /// True while there is a row.
-  bool step() {
-    const int rc = sqlite3_step(s_.get());
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    raise(s_.db(), rc, s_.where());
-  }
-  void run() {
-    while (step()) {
-    }
-  }
-
-  bool null(int col) const { return sqlite3_column_type(s_.get(), col) == SQLITE_NULL; }
-  std::int64_t int64(int col) const { return sqlite3_column_int64(s_.get(), col); }
-  int integer(int col) const { return sqlite3_column_int(s_.get(), col); }
-  double real(int col) const { return sqlite3_column_double(s_.get(), col); }
-  std::optional<double> optional_real(int col) const {
-    return null(col) ? std::nullopt : std::optional<double>(real(col));
-  }
-  std::string text(int col) const {
-    const auto* p = sqlite3_column_text(s_.get(), col);
-    return p ? std::string(reinterpret_cast<const char*>(p),
-                           static_cast<std::size_t>(sqlite3_column_bytes(s_.get(), col)))
-             : std::string();
-  }
-
- private:
-  Query& check(int rc) {
-    if (rc != SQLITE_OK) raise(s_.db(), rc, s_.where());
-    return *this;
-  }
-  Statement& s_;
-};
-
-class Connection {
- public:
-  explicit Connection(const fs::path& file) : where_(file.string()) {
-    const int rc =
-        sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
-    if (rc != SQLITE_OK) {
-      const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
-      sqlite3_close(db_);
-      throw OutputError("cannot open " + where_ + ": " + message);
-    }
-    sqlite3_extended_result_codes(db_, 1);
-    sqlite3_busy_timeout(db_, kBusyTimeoutMs);
-  }
-  ~Connection() {
-    statements_.clear();
-    sqlite3_close(db_);
-  }
-  Connection(const Connection&) = delete;
-  Connection& operator=(const Connection&) = delete;
-
-  const std::string& where() const { return where_; }
-
-  void exec(std::string_view sql) {
-    const std::string text(sql);
-    char* error = nullptr;
-    const int rc = sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &error);
-    sqlite3_free(error);
-    if (rc != SQLITE_OK) raise(db_, rc, where_);
-  }
-
-  /// The statement for `sql` (a string literal: its address is the key).
-  Statement& statement(const char* sql) {
-    auto& s = statements_[sql];
-    if (!s) s = std::make_unique<Statement>(db_, sql, where_);
-    return *s;
-  }
-
-  int pragma(const char* sql) {
-    Query q(statement(sql));
-    return q.step() ? q.integer(0) : 0;
-  }
-
-  /// Runs `f` in a write transaction, again when the database stays busy.
-  template <class F>
-  auto write(F&& f) {
-    return transaction("BEGIN IMMEDIATE", f);
-  }
-  /// Runs `f` in a read transaction (one snapshot for all its queries).
-  template <class F>
-  auto read(F&& f) {
-    return transaction("BEGIN", f);
-  }
-
- private:
-  template <class F>
-  auto transaction(const char* begin, F& f) {
-    for (int attempt = 1;; ++attempt) {
-      try {
-        exec(begin);
-        try {
-          auto result = f();
-          exec("COMMIT");
-          return result;
-        } catch (...) {
-          sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-          throw;
-        }
-      } catch (const Busy&) {
-        if (attempt == kBusyAttempts) {
-          throw OutputError(where_ + ": the catalog stayed locked by another process for " +
-                            std::to_string(kBusyAttempts * kBusyTimeoutMs / 1000) +
-                            " s; try again");
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(50 * attempt));
-      }
-    }
-  }
-
-  std::string where_;
-  sqlite3* db_ = nullptr;
-  std::map<const char*, std::unique_ptr<Statement>> statements_;
-};
+using sqlite::Connection;
+using sqlite::Query;
 
 constexpr const char* kSelectItem =
     "SELECT id, kind, name, title, file_hash, file_ext, file_bytes, width, height, source, "
@@ -237,11 +58,6 @@ std::string join(const std::vector<std::string>& words, const char* sep) {
   std::string out;
   for (const std::string& w : words) out += (out.empty() ? "" : sep) + w;
   return out;
-}
-
-std::string describe(const Item& item) {
-  return std::string(to_string(item.kind)) + " '" + item.name + "' (#" + std::to_string(item.id) +
-         ")";
 }
 
 // Every word of `text` as a quoted prefix term, so that no input is FTS5
@@ -413,8 +229,14 @@ class SqliteCatalog final : public Catalog {
   CheckReport check(bool repair) override {
     const auto body = [&] {
       CheckReport report;
-      check_database(report, repair);
-      check_store(report, repair);
+      check_database(db_, report, repair);
+      std::vector<Item> all;
+      {
+        Query q(db_.statement("SELECT id FROM items ORDER BY id"));
+        all = items(q);
+      }
+      check_store(
+          store_, all, [this](const Item& it) { thumbnail(it); }, report, repair);
       report.repaired = repair;
       return report;
     };
@@ -783,82 +605,6 @@ class SqliteCatalog final : public Catalog {
     while (q.step())
       d.inputs.push_back({q.text(0), {q.int64(1), parse_kind(q.text(2)), q.text(3)}});
     return d;
-  }
-
-  void check_database(CheckReport& report, bool repair) {
-    {
-      Query q(db_.statement("PRAGMA integrity_check"));
-      while (q.step()) {
-        if (q.text(0) != "ok") report.database_errors.push_back(q.text(0));
-      }
-    }
-    {
-      Query q(db_.statement("PRAGMA foreign_key_check"));
-      while (q.step()) {
-        report.database_errors.push_back("table " + q.text(0) + " row " + q.text(1) +
-                                         " refers to a missing row of " + q.text(2));
-      }
-    }
-    Query q(db_.statement(
-        "SELECT (SELECT count(*) FROM items WHERE id NOT IN (SELECT rowid FROM item_search)) + "
-        "(SELECT count(*) FROM item_search WHERE rowid NOT IN (SELECT id FROM items))"));
-    q.step();
-    report.search_index_stale = q.int64(0) != 0;
-    if (report.search_index_stale && repair) {
-      db_.exec("DELETE FROM item_search");
-      db_.exec(kFillSearchIndex);
-    }
-  }
-
-  void check_store(CheckReport& report, bool repair) {
-    std::vector<Item> all;
-    {
-      Query q(db_.statement("SELECT id FROM items ORDER BY id"));
-      all = items(q);
-    }
-    std::set<fs::path> files;
-    std::set<std::string> thumbnails;
-    for (const Item& it : all) {
-      const std::string key = thumbnail_key(it);
-      if (!key.empty()) thumbnails.insert(key);
-      if (it.file) {
-        files.insert(store_.path(*it.file));
-        if (!store_.has(*it.file)) {
-          report.missing_files.push_back(describe(it) + ": " + store_.path(*it.file).string());
-          continue;
-        }
-      }
-      if (key.empty()) continue;
-      std::error_code ec;
-      if (fs::exists(store_.thumbnail_path(key), ec)) continue;
-      report.missing_thumbnails.push_back(describe(it));
-      if (!repair) continue;
-      try {
-        thumbnail(it);
-      } catch (const InputError& e) {
-        report.missing_files.push_back(describe(it) + ": " + e.what());
-      }
-    }
-    const FileStore::Listing listing = store_.scan();
-    for (const fs::path& p : listing.files) {
-      if (!files.contains(p)) report.orphan_files.push_back(p);
-    }
-    for (const fs::path& p : listing.thumbnails) {
-      if (!thumbnails.contains(FileStore::key_of(p))) report.orphan_thumbnails.push_back(p);
-    }
-    const auto now = fs::file_time_type::clock::now();
-    for (const fs::path& p : listing.temp_files) {
-      std::error_code ec;
-      const auto written = fs::last_write_time(p, ec);
-      if (!ec && now - written > kStaleTempAge) report.temp_files.push_back(p);
-    }
-    if (!repair) return;
-    for (const auto* list : {&report.orphan_files, &report.orphan_thumbnails, &report.temp_files}) {
-      for (const fs::path& p : *list) {
-        std::error_code ec;
-        fs::remove(p, ec);
-      }
-    }
   }
 
   fs::path dir_;

@@ -162,16 +162,17 @@ BodyCollider::BodyCollider(const TriangleMesh& body, const BodyColliderSettings&
   }
 }
 
-// The octree's candidates for the cached box, or every triangle (brute force),
-// in increasing index order either way, so that ties resolve alike.
+// The octree's candidates `ids` (with their bounding boxes, when copied beside
+// them, in `id_boxes`), or every triangle in brute-force mode; in increasing
+// index order either way, so that ties resolve alike.
 template <class Visit>
-void BodyCollider::for_each_candidate(const ParticleCache& cache, Visit&& visit,
-                                      std::int64_t& tests) const {
+void BodyCollider::for_each_candidate(std::span<const int> ids, std::span<const FloatBox> id_boxes,
+                                      Visit&& visit, std::int64_t& tests) const {
   if (settings_.use_octree) {
-    for (std::size_t i = 0; i < cache.candidates.size(); ++i) {
-      visit(cache.candidates[i], cache.boxes[i]);
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      visit(ids[i], id_boxes.empty() ? boxes_[static_cast<std::size_t>(ids[i])] : id_boxes[i]);
     }
-    tests += static_cast<std::int64_t>(cache.candidates.size());
+    tests += static_cast<std::int64_t>(ids.size());
   } else {
     const int n = static_cast<int>(triangles_.size());
     for (int t = 0; t < n; ++t) visit(t, boxes_[static_cast<std::size_t>(t)]);
@@ -204,202 +205,266 @@ Eigen::Vector3d BodyCollider::pseudonormal(int triangle, TriangleFeature feature
   return triangles_[t].normal;
 }
 
+// One particle's query in one resolve() call: the phases of
+// resolve_particle, sharing the particle's position, its cache and the
+// contact it accumulates (the outward normal and how far the particle was
+// moved along it; friction acts once, at the end).
+class BodyCollider::ParticleQuery {
+ public:
+  ParticleQuery(const BodyCollider& collider, const Eigen::Vector3d& start, Eigen::Vector3d& p,
+                double offset, ParticleCache& cache, Tally& tally)
+      : c_(collider),
+        start_(start),
+        p_(p),
+        offset_(offset),
+        cache_(cache),
+        tally_(tally),
+        swept_(grown(Eigen::AlignedBox3d(start.cwiseMin(p), start.cwiseMax(p)),
+                     offset + 10.0 * kBoxSlack)) {}
+
+  // A particle resting against the body, moved little: held above its
+  // contact's plane without a test (see the header).
+  bool rest_on_contact(double friction) {
+    if ((p_ - start_).squaredNorm() >= kRestStep2 ||
+        (p_ - cache_.contact_anchor).squaredNorm() >= kRestDrift2) {
+      return false;
+    }
+    ++tally_.hits;
+    const Eigen::Vector3d& n = cache_.contact_normal;
+    const double depth = offset_ - (p_ - cache_.contact_point).dot(n);
+    if (depth > 0.0) {
+      p_ += depth * n;
+      apply_contact_friction(p_, start_, n, depth, friction);
+    }
+    cache_.left_at = p_;
+    return true;
+  }
+
+  // The cached candidates made to cover the swept box (a hit when they did).
+  void cover_swept() {
+    if (c_.settings_.use_octree && !cache_.box.isEmpty() && cache_.box.contains(swept_)) {
+      ++tally_.hits;
+    }
+    cover(swept_);
+  }
+
+  // A particle inside the body, within inside_search of the surface, goes
+  // out through its nearest surface point. The search, rare after the first
+  // call, looks wider than the cache covers: its own query, not cached.
+  bool push_out_from_inside() {
+    const double radius = c_.settings_.inside_search;
+    const Eigen::AlignedBox3d box = around(p_, radius + 10.0 * kBoxSlack);
+    if (c_.settings_.use_octree) {
+      tally_.scratch.clear();
+      c_.octree_.query(box, tally_.scratch);
+    }
+    const Nearest near = nearest_among(tally_.scratch, {}, box, radius);
+    if (near.triangle < 0 || (p_ - near.point).dot(normal_at(near)) >= 0.0) return false;
+    push_out(near, false);
+    return true;
+  }
+
+  // One pass over the candidates: Provot's test, the earliest crossing from
+  // outside of a triangle's plane at a point inside it, which puts the
+  // particle `offset` above that plane; without one, the nearest surface
+  // point within the offset, in case the particle is too near it.
+  bool first_crossing_or_too_near() {
+    const Eigen::Vector3d motion = p_ - start_;
+    const FloatBox swept_test = outward(swept_);
+    const FloatBox near_test = outward(around(p_, offset_ + 10.0 * kBoxSlack));  // ⊆ swept
+    Nearest near = start_search(offset_);
+    double first_time = std::numeric_limits<double>::infinity();
+    int first = -1;
+    c_.for_each_candidate(
+        cache_.candidates, cache_.boxes,
+        [&](int t, const FloatBox& bounds) {
+          if (!overlap(bounds, swept_test)) return;
+          if (offset_ > 0.0 && overlap(bounds, near_test)) consider(t, near);
+          const Triangle& tri = c_.triangles_[static_cast<std::size_t>(t)];
+          if ((start_ - tri.a).dot(tri.normal) < 0.0) return;  // starts behind the plane
+          if ((p_ - tri.a).dot(tri.normal) > 0.0) return;      // ends in front of it
+          const std::optional<double> time = plane_crossing_time(start_, motion, tri.a, tri.normal);
+          if (!time || *time >= first_time) return;
+          if (inside_triangle(start_ + *time * motion, tri.a, tri.b, tri.c)) {
+            first_time = *time;
+            first = t;
+          }
+        },
+        tally_.tests);
+    if (first >= 0) {
+      const Triangle& tri = c_.triangles_[static_cast<std::size_t>(first)];
+      const double height = (p_ - tri.a).dot(tri.normal);  // ≤ 0: at or behind the plane
+      respond(p_ + (offset_ - height) * tri.normal, tri.normal, offset_ - height);
+      return true;
+    }
+    if (!too_near(near)) return false;
+    proximity_response(near);
+    return true;
+  }
+
+  void apply_friction(double friction) {
+    apply_contact_friction(p_, start_, contact_normal_, depth_, friction);
+  }
+
+  // A proximity pass, without friction: offset above one triangle's plane,
+  // or moved back along it by friction, the particle can be nearer than the
+  // offset to its neighbours where the body curves.
+  bool proximity() {
+    if (!(offset_ > 0.0)) return false;
+    const Nearest near = nearest_within(offset_);
+    if (!too_near(near)) return false;
+    proximity_response(near);
+    return true;
+  }
+
+  bool still_too_near() { return too_near(nearest_within(offset_)); }
+
+  // The contact the next call may rest on.
+  void remember_contact() {
+    cache_.resting = true;
+    cache_.contact_normal = contact_normal_;
+    cache_.contact_point = p_ - offset_ * contact_normal_;
+    cache_.contact_anchor = p_;
+    cache_.left_at = p_;
+  }
+
+ private:
+  // Makes the cached candidates cover `box`: every triangle that may reach it.
+  void cover(const Eigen::AlignedBox3d& box) {
+    if (!c_.settings_.use_octree) return;
+    if (!cache_.box.isEmpty() && cache_.box.contains(box)) return;
+    cache_.box = grown(box, c_.settings_.cache_margin);
+    cache_.candidates.clear();
+    c_.octree_.query(cache_.box, cache_.candidates);
+    tally_.tests += static_cast<std::int64_t>(cache_.candidates.size());
+    const FloatBox cached = outward(cache_.box);
+    std::erase_if(cache_.candidates,
+                  [&](int t) { return !overlap(c_.boxes_[static_cast<std::size_t>(t)], cached); });
+    cache_.boxes.clear();
+    for (int t : cache_.candidates) cache_.boxes.push_back(c_.boxes_[static_cast<std::size_t>(t)]);
+  }
+
+  static Nearest start_search(double radius) {
+    Nearest best;
+    best.distance2 = radius * radius;
+    return best;
+  }
+
+  // Keeps in `best` the nearer of it and triangle t's closest point to p
+  // (lowest triangle index on ties, as candidates come in increasing order).
+  void consider(int t, Nearest& best) const {
+    const Triangle& tri = c_.triangles_[static_cast<std::size_t>(t)];
+    const double height = (p_ - tri.a).dot(tri.normal);  // a lower bound on the distance
+    if (height * height > best.distance2) return;
+    const ClosestPoint c = closest_point_and_feature(p_, tri.a, tri.b, tri.c);
+    const double d2 = (p_ - c.point).squaredNorm();
+    if (d2 < best.distance2 || (best.triangle < 0 && d2 <= best.distance2)) {
+      best = {t, c.point, d2, c.feature};
+    }
+  }
+
+  // The nearest surface point to p within `radius` among the candidates
+  // whose boxes meet `box`.
+  Nearest nearest_among(std::span<const int> ids, std::span<const FloatBox> id_boxes,
+                        const Eigen::AlignedBox3d& box, double radius) {
+    const FloatBox test = outward(box);
+    Nearest best = start_search(radius);
+    c_.for_each_candidate(
+        ids, id_boxes,
+        [&](int t, const FloatBox& bounds) {
+          if (overlap(bounds, test)) consider(t, best);
+        },
+        tally_.tests);
+    return best;
+  }
+
+  // The nearest surface point to p within `radius`, from the cache.
+  Nearest nearest_within(double radius) {
+    const Eigen::AlignedBox3d box = around(p_, radius + 10.0 * kBoxSlack);
+    cover(box);
+    return nearest_among(cache_.candidates, cache_.boxes, box, radius);
+  }
+
+  Eigen::Vector3d normal_at(const Nearest& near) const {
+    return c_.pseudonormal(near.triangle, near.feature);
+  }
+
+  // Nearer than the offset (less a hair, so that a particle just put at the
+  // offset is not moved again by rounding).
+  bool too_near(const Nearest& near) const {
+    return near.triangle >= 0 && near.distance2 < offset_ * offset_ * kProximityFraction2;
+  }
+
+  // Moves p to `target` on the surface with outward normal n, `moved` along n.
+  void respond(const Eigen::Vector3d& target, const Eigen::Vector3d& n, double moved) {
+    p_ = target;
+    contact_normal_ = n;
+    depth_ += moved;
+  }
+
+  // Onto the closest surface point + offset, from either side.
+  void push_out(const Nearest& near, bool outside) {
+    const double distance = std::sqrt(near.distance2);
+    const Eigen::Vector3d n =
+        distance > kTinyDistance
+            ? Eigen::Vector3d((outside ? p_ - near.point : near.point - p_) / distance)
+            : normal_at(near).normalized();
+    respond(near.point + offset_ * n, n, outside ? offset_ - distance : offset_ + distance);
+  }
+
+  void proximity_response(const Nearest& near) {
+    push_out(near, (p_ - near.point).dot(normal_at(near)) >= 0.0);
+  }
+
+  const BodyCollider& c_;
+  const Eigen::Vector3d& start_;
+  Eigen::Vector3d& p_;
+  const double offset_;
+  ParticleCache& cache_;
+  Tally& tally_;
+  const Eigen::AlignedBox3d swept_;
+  Eigen::Vector3d contact_normal_ = Eigen::Vector3d::Zero();
+  double depth_ = 0.0;
+};
+
+// The phases of resolve() for one particle (the header's steps 1-3).
 void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3d& p, double offset,
                                     double friction, ParticleCache& cache, Tally& tally) const {
   ++tally.queries;
   // Side known: this collider left the particle outside at `start`, so a
   // move inside must cross the surface, which the continuous test sees.
   const bool side_known = cache.left_at == start;
-  if (side_known && cache.resting && (p - start).squaredNorm() < kRestStep2 &&
-      (p - cache.contact_anchor).squaredNorm() < kRestDrift2) {
-    ++tally.hits;
-    const Eigen::Vector3d& n = cache.contact_normal;
-    const double depth = offset - (p - cache.contact_point).dot(n);
-    if (depth > 0.0) {
-      p += depth * n;
-      apply_contact_friction(p, start, n, depth, friction);
-    }
-    cache.left_at = p;
-    return;
-  }
-  const Eigen::AlignedBox3d swept =
-      grown(Eigen::AlignedBox3d(start.cwiseMin(p), start.cwiseMax(p)), offset + 10.0 * kBoxSlack);
-  // Makes the cached candidates cover `box`: every triangle that may reach it.
-  const auto cover = [&](const Eigen::AlignedBox3d& box) {
-    if (!settings_.use_octree) return;
-    if (!cache.box.isEmpty() && cache.box.contains(box)) return;
-    cache.box = grown(box, settings_.cache_margin);
-    cache.candidates.clear();
-    octree_.query(cache.box, cache.candidates);
-    tally.tests += static_cast<std::int64_t>(cache.candidates.size());
-    const FloatBox cached = outward(cache.box);
-    std::erase_if(cache.candidates,
-                  [&](int t) { return !overlap(boxes_[static_cast<std::size_t>(t)], cached); });
-    cache.boxes.clear();
-    for (int t : cache.candidates) cache.boxes.push_back(boxes_[static_cast<std::size_t>(t)]);
-  };
-  if (settings_.use_octree && !cache.box.isEmpty() && cache.box.contains(swept)) ++tally.hits;
-  cover(swept);
-
-  // Moves p to `target` on the surface with outward normal n, the depth
-  // being how far along n it moved; friction follows once, at the end.
-  Eigen::Vector3d contact_normal = Eigen::Vector3d::Zero();
-  double depth = 0.0;
-  const auto respond = [&](const Eigen::Vector3d& target, const Eigen::Vector3d& n, double moved) {
-    p = target;
-    contact_normal = n;
-    depth += moved;
-  };
-  // Onto the closest surface point + offset, from either side.
-  const auto push_out = [&](const Nearest& near, bool outside) {
-    const double distance = std::sqrt(near.distance2);
-    const Eigen::Vector3d n =
-        distance > kTinyDistance
-            ? Eigen::Vector3d((outside ? p - near.point : near.point - p) / distance)
-            : pseudonormal(near.triangle, near.feature).normalized();
-    respond(near.point + offset * n, n, outside ? offset - distance : offset + distance);
-  };
-  // Keeps in `best` the nearer of it and triangle t's closest point to p
-  // (lowest triangle index on ties, as candidates come in increasing order).
-  const auto consider = [&](int t, Nearest& best) {
-    const Triangle& tri = triangles_[static_cast<std::size_t>(t)];
-    const double height = (p - tri.a).dot(tri.normal);  // a lower bound on the distance
-    if (height * height > best.distance2) return;
-    const ClosestPoint c = closest_point_and_feature(p, tri.a, tri.b, tri.c);
-    const double d2 = (p - c.point).squaredNorm();
-    if (d2 < best.distance2 || (best.triangle < 0 && d2 <= best.distance2)) {
-      best = {t, c.point, d2, c.feature};
-    }
-  };
-  const auto start_search = [](double radius) {
-    Nearest best;
-    best.distance2 = radius * radius;
-    return best;
-  };
-  // The nearest surface point to p within `radius`.
-  const auto nearest_within = [&](double radius) {
-    const Eigen::AlignedBox3d box = around(p, radius + 10.0 * kBoxSlack);
-    cover(box);
-    const FloatBox test = outward(box);
-    Nearest best = start_search(radius);
-    for_each_candidate(
-        cache,
-        [&](int t, const FloatBox& bounds) {
-          if (overlap(bounds, test)) consider(t, best);
-        },
-        tally.tests);
-    return best;
-  };
-  // Nearer than the offset (less a hair, so that a particle just put at the
-  // offset is not moved again by rounding).
-  const auto too_near = [&](const Nearest& near) {
-    return near.triangle >= 0 && near.distance2 < offset * offset * kProximityFraction2;
-  };
-  const auto proximity_response = [&](const Nearest& near) {
-    push_out(near, (p - near.point).dot(pseudonormal(near.triangle, near.feature)) >= 0.0);
-  };
-
-  bool moved = false;
-  if (!side_known) {
-    // The inside search, rare after the first call, looks wider than the
-    // cache covers: its own query, not cached.
-    const double radius = settings_.inside_search;
-    const Eigen::AlignedBox3d box = around(p, radius + 10.0 * kBoxSlack);
-    const FloatBox test = outward(box);
-    Nearest near = start_search(radius);
-    const auto visit = [&](int t) {
-      ++tally.tests;
-      if (overlap(boxes_[static_cast<std::size_t>(t)], test)) consider(t, near);
-    };
-    if (settings_.use_octree) {
-      tally.scratch.clear();
-      octree_.query(box, tally.scratch);
-      for (int t : tally.scratch) visit(t);
-    } else {
-      for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) visit(t);
-    }
-    if (near.triangle >= 0 &&
-        (p - near.point).dot(pseudonormal(near.triangle, near.feature)) < 0.0) {
-      push_out(near, false);
-      moved = true;
-    }
-  }
-  if (!moved) {
-    // One pass over the candidates: Provot's test, the earliest crossing
-    // from outside of a triangle's plane at a point inside it; and the
-    // nearest surface point to p within the offset, in case there is none.
-    const Eigen::Vector3d motion = p - start;
-    const FloatBox swept_test = outward(swept);
-    const FloatBox near_test = outward(around(p, offset + 10.0 * kBoxSlack));  // ⊆ swept
-    Nearest near = start_search(offset);
-    double first_time = std::numeric_limits<double>::infinity();
-    int first = -1;
-    for_each_candidate(
-        cache,
-        [&](int t, const FloatBox& bounds) {
-          if (!overlap(bounds, swept_test)) return;
-          if (offset > 0.0 && overlap(bounds, near_test)) consider(t, near);
-          const Triangle& tri = triangles_[static_cast<std::size_t>(t)];
-          if ((start - tri.a).dot(tri.normal) < 0.0) return;  // starts behind the plane
-          if ((p - tri.a).dot(tri.normal) > 0.0) return;      // ends in front of it
-          const std::optional<double> time = plane_crossing_time(start, motion, tri.a, tri.normal);
-          if (!time || *time >= first_time) return;
-          if (inside_triangle(start + *time * motion, tri.a, tri.b, tri.c)) {
-            first_time = *time;
-            first = t;
-          }
-        },
-        tally.tests);
-    if (first >= 0) {
-      const Triangle& tri = triangles_[static_cast<std::size_t>(first)];
-      const double height = (p - tri.a).dot(tri.normal);  // ≤ 0: at or behind the plane
-      respond(p + (offset - height) * tri.normal, tri.normal, offset - height);
-      moved = true;
-    } else if (too_near(near)) {
-      proximity_response(near);
-      moved = true;
-    }
-  }
-  const auto proximity = [&] {
-    if (!(offset > 0.0)) return false;
-    const Nearest near = nearest_within(offset);
-    if (!too_near(near)) return false;
-    proximity_response(near);
-    return true;
-  };
+  ParticleQuery query(*this, start, p, offset, cache, tally);
+  if (side_known && cache.resting && query.rest_on_contact(friction)) return;
+  query.cover_swept();
+  const bool moved =
+      (!side_known && query.push_out_from_inside()) || query.first_crossing_or_too_near();
   if (!moved) {
     cache.resting = false;
     cache.left_at = p;
     return;
   }
-  apply_contact_friction(p, start, contact_normal, depth, friction);
+  query.apply_friction(friction);
   ++tally.contacts;
-  // Offset above one triangle's plane, or moved back along it by friction,
-  // can be nearer than offset to its neighbours where the body curves:
-  // a few more proximity passes, without friction.
   int pass = 1;
-  while (pass < kProximityPasses && proximity()) ++pass;
+  while (pass < kProximityPasses && query.proximity()) ++pass;
   // Still too near after every pass: squeezed in a crease narrower than two
   // offsets (under an arm), where each push lands too near the other side.
   // The particle stays where this collider left it, outside, rather than
   // shuttle between the two sides from call to call.
-  if (pass == kProximityPasses && side_known && too_near(nearest_within(offset))) {
+  if (pass == kProximityPasses && side_known && query.still_too_near()) {
     p = start;
     cache.resting = false;
     cache.left_at = p;
     return;
   }
-  cache.resting = true;
-  cache.contact_normal = contact_normal;
-  cache.contact_point = p - offset * contact_normal;
-  cache.contact_anchor = p;
-  cache.left_at = p;
+  query.remember_contact();
 }
 
 void BodyCollider::resolve(std::span<const Eigen::Vector3d> previous,
                            std::span<Eigen::Vector3d> predicted,
                            std::span<const double> inverse_masses,
-                           const ContactParams& contact) const {
+                           const ContactParams& contact) {
   calls_.fetch_add(1, std::memory_order_relaxed);
   if (caches_.size() != predicted.size()) caches_.assign(predicted.size(), ParticleCache{});
   if (triangles_.empty()) return;
@@ -423,7 +488,7 @@ CollisionCounters BodyCollider::counters() const {
   return {calls_.load(), queries_.load(), hits_.load(), tests_.load(), contacts_.load()};
 }
 
-void BodyCollider::reset_counters() const {
+void BodyCollider::reset_counters() {
   for (std::atomic<std::int64_t>* c : {&calls_, &queries_, &hits_, &tests_, &contacts_})
     c->store(0);
 }

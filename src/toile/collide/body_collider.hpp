@@ -1,5 +1,5 @@
 #pragma once
-// The body collider (paper-notes §4.1): the cloth's particles against a
+// The body collider (docs/paper.md §4.1): the cloth's particles against a
 // closed, outward-wound triangle mesh of the body. Candidate triangles come
 // from the octree (Octree); each is tested with Provot's continuous
 // point–plane test (Eq. 7–9) and the inside test at the crossing time, then,
@@ -86,11 +86,11 @@ class BodyCollider final : public Collider {
   /// how far the particle was moved along the normal. Not to be called from
   /// two threads at once (the per-particle caches are shared).
   void resolve(std::span<const Eigen::Vector3d> previous, std::span<Eigen::Vector3d> predicted,
-               std::span<const double> inverse_masses, const ContactParams& contact) const override;
+               std::span<const double> inverse_masses, const ContactParams& contact) override;
 
   /// Totals since construction or the last reset_counters().
   CollisionCounters counters() const;
-  void reset_counters() const;
+  void reset_counters();
 
   /// Signed distance (m) from p to the body surface, negative inside (the
   /// sign of (p − closest point) · the angle-weighted pseudonormal of the
@@ -141,8 +141,10 @@ class BodyCollider final : public Collider {
            0;
   }
   static TriangleMesh morton_ordered(const TriangleMesh& body);
+  class ParticleQuery;
   template <class Visit>
-  void for_each_candidate(const ParticleCache& cache, Visit&& visit, std::int64_t& tests) const;
+  void for_each_candidate(std::span<const int> ids, std::span<const FloatBox> id_boxes,
+                          Visit&& visit, std::int64_t& tests) const;
   Eigen::Vector3d pseudonormal(int triangle, TriangleFeature feature) const;
   void resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3d& p, double offset,
                         double friction, ParticleCache& cache, Tally& tally) const;
@@ -157,8 +159,8 @@ class BodyCollider final : public Collider {
   std::vector<FloatBox> boxes_;                               ///< each triangle's, grown by 1 µm
   std::vector<std::array<Eigen::Vector3d, 3>> edge_normals_;  ///< pseudonormals of ab, bc, ca
   std::vector<Eigen::Vector3d> vertex_normals_;
-  mutable std::vector<ParticleCache> caches_;
-  mutable std::atomic<std::int64_t> calls_{0}, queries_{0}, hits_{0}, tests_{0}, contacts_{0};
+  std::vector<ParticleCache> caches_;  ///< per particle of the cloth being resolved
+  std::atomic<std::int64_t> calls_{0}, queries_{0}, hits_{0}, tests_{0}, contacts_{0};
 };
 
 }  // namespace toile

@@ -6,7 +6,7 @@
 // applies friction there. Velocities follow from the corrected positions, so
 // a contact that stops a particle also stops its velocity (Müller et al. 2007,
 // "Position based dynamics"). The body collider (octree over the body's
-// triangles, continuous point–triangle test, paper-notes §4.1) is one.
+// triangles, continuous point–triangle test, docs/paper.md §4.1) is one.
 
 #include <span>
 
@@ -43,10 +43,11 @@ class Collider {
   /// positions at the start of the substep. Particles with inverse mass 0 are
   /// left alone. The solver calls it from one thread; an implementation may
   /// parallelize inside, as long as its result does not depend on the
-  /// scheduling.
+  /// scheduling, and may keep state from call to call (BodyCollider's
+  /// per-particle caches), so a collider serves one cloth at a time.
   virtual void resolve(std::span<const Eigen::Vector3d> previous,
                        std::span<Eigen::Vector3d> predicted, std::span<const double> inverse_masses,
-                       const ContactParams& contact) const = 0;
+                       const ContactParams& contact) = 0;
 };
 
 /// The floor y = height (m), solid below.
@@ -58,7 +59,7 @@ class PlaneCollider final : public Collider {
   /// friction to its tangential motion over the substep
   /// (apply_contact_friction).
   void resolve(std::span<const Eigen::Vector3d> previous, std::span<Eigen::Vector3d> predicted,
-               std::span<const double> inverse_masses, const ContactParams& contact) const override;
+               std::span<const double> inverse_masses, const ContactParams& contact) override;
 
  private:
   double height_;

@@ -1,5 +1,5 @@
 #pragma once
-// The octree over the body's triangles (paper-notes §4.1: "the body's
+// The octree over the body's triangles (docs/paper.md §4.1: "the body's
 // triangles are divided by an octree; each cell checks only the point–face
 // pairs in it"). The root is the cube around the mesh; a cell holding more
 // than leaf_capacity triangles splits into eight until max_depth. A triangle

@@ -1,7 +1,7 @@
 #pragma once
 // Point–triangle geometry for the body collider: Provot's continuous
 // point–plane test (Provot 1997, "Collision and self-collision handling in
-// cloth model dedicated to design garments"; paper-notes §4.1, Eq. 7–9), the
+// cloth model dedicated to design garments"; docs/paper.md §4.1, Eq. 7–9), the
 // inside test that follows it, and the closest point on a triangle (Ericson,
 // "Real-Time Collision Detection", 2005, §5.1.5) with the feature it lies on,
 // which the signed distance needs to pick its pseudonormal.

@@ -216,13 +216,13 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   const Clock::time_point start = Clock::now();
   DrapeResult result;
   DrapeReport& report = result.report;
-  const BodyCollider collider(body.mesh, settings.collider);
+  BodyCollider collider(body.mesh, settings.collider);
   ClothModel model = prepare_cloth(garment, body, collider, settings, report);
   // The floor the body stands on: a garment longer than the legs (trousers
   // made for a taller body) lies on it, as it would in a fitting room. What
   // was placed through it starts on it.
   const double floor_y = mesh_bounds(body.mesh).min().y();
-  const PlaneCollider floor(floor_y);
+  PlaneCollider floor(floor_y);
   lay_on_the_floor(model, floor_y, report);
   std::vector<char> on_gathered_seam = gathered_seam_particles(model, garment);
   const auto finish = [&](ClothModel cloth) {
@@ -273,7 +273,7 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   }
   SolverSettings sewing_solver = stepping;
   sewing_solver.seam_capture = settings.seam_capture;
-  const Collider* colliders[] = {&collider, &floor};
+  Collider* colliders[] = {&collider, &floor};
   const SewingReport sewn = sew(model, sewing_fabrics, sewing_solver, sewing, colliders);
   throw_if_unstable(sewn.stop, "sewing");
   report.sewn = sewn.sewn;

@@ -1,9 +1,9 @@
 #pragma once
-// The draping pipeline (DESIGN.md, data flow): a garment's pieces are
+// The draping pipeline (docs/architecture.md, data flow): a garment's pieces are
 // discretised, arranged around the body, sewn with the paper's unload/load
-// schedule (paper-notes §3.3) against the body, merged into one cloth and
+// schedule (docs/paper.md §3.3) against the body, merged into one cloth and
 // draped under gravity until at rest, with the body's octree collider
-// (paper-notes §4.1). The result is the cloth and the measurements that say
+// (docs/paper.md §4.1). The result is the cloth and the measurements that say
 // how well it went (the `--report` of `toile drape`).
 
 #include <cstdint>
@@ -17,7 +17,7 @@
 #include "toile/collide/body_collider.hpp"
 #include "toile/drape/body.hpp"
 #include "toile/drape/drape_quality.hpp"
-#include "toile/drape/placement.hpp"
+#include "toile/drape/body_placement.hpp"
 #include "toile/pattern/garment.hpp"
 #include "toile/sim/cloth_model.hpp"
 #include "toile/sim/cloth_solver.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The HSI colour model of the paper (paper-notes §2.3, Eq. 2–6), with the
+// The HSI colour model of the paper (docs/paper.md §2.3, Eq. 2–6), with the
 // notes' corrections applied and its singularities handled.
 
 namespace toile {

@@ -1,5 +1,5 @@
 #pragma once
-// The photo's shading (illumination) per region, paper-notes §2.3: what the
+// The photo's shading (illumination) per region, docs/paper.md §2.3: what the
 // photo's intensity contributes to each mapped pixel. The renderer combines
 // it with a prepared fabric texel (c, A) as
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The mapping document (paper-notes §2: "mesh points and paths are vectors,
+// The mapping document (docs/paper.md §2: "mesh points and paths are vectors,
 // stored as XML, which is also the document format"). Specified in
 // docs/formats/mapping-xml.md.
 
@@ -13,7 +13,7 @@
 
 #include "toile/image/color.hpp"
 #include "toile/image/shading.hpp"
-#include "toile/mapping/placement.hpp"
+#include "toile/mapping/fabric_placement.hpp"
 #include "toile/mapping/region.hpp"
 #include "toile/warp/control_mesh.hpp"
 #include "toile/warp/curve.hpp"
@@ -63,7 +63,7 @@ struct RegionSpec {
   float feather_px = 0.0f;
   std::string fabric_id;           ///< empty when the region has a colour
   std::optional<cv::Vec3b> color;  ///< solid colour (BGR), the paper's Color bar
-  Placement placement;
+  FabricPlacement placement;
   ShadingParams shading;
   WarpMethod method = WarpMethod::kTwoPass;
   Interpolation interpolation = Interpolation::kMonotoneCubic;

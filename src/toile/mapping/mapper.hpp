@@ -1,5 +1,5 @@
 #pragma once
-// The 2.5D mapping pipeline (paper-notes §2.5): for each region, warp the
+// The 2.5D mapping pipeline (docs/paper.md §2.5): for each region, warp the
 // fabric through the region's mesh, apply the photo's shading, and composite
 // into the region. What does not depend on the fabric is cached per region, so
 // swapping a fabric, a colour, the placement or the gloss costs one pass.

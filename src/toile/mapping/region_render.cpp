@@ -355,7 +355,7 @@ std::atomic<bool> vector_renderer_disabled{false};
 }  // namespace
 
 void render_region(const RegionCache& cache, const FabricTexture& fabric,
-                   const Placement& placement, float gloss, cv::Mat& image) {
+                   const FabricPlacement& placement, float gloss, cv::Mat& image) {
   CV_Assert(image.type() == CV_8UC3 && !fabric.levels.empty());
   CV_Assert(cache.runs.empty() || image.size() == cache.image_size);
   // The cache's points are relative to the fabric origin already.

@@ -11,7 +11,7 @@
 
 #include "toile/image/shading.hpp"
 #include "toile/mapping/fabric.hpp"
-#include "toile/mapping/placement.hpp"
+#include "toile/mapping/fabric_placement.hpp"
 #include "toile/warp/sampling_map.hpp"
 
 namespace toile {
@@ -52,7 +52,7 @@ RegionCache build_region_cache(const cv::Mat& mask, const SamplingMap& map,
 /// image). Pixels outside the region are not touched. `gloss` weights the
 /// highlight term.
 void render_region(const RegionCache& cache, const FabricTexture& fabric,
-                   const Placement& placement, float gloss, cv::Mat& image);
+                   const FabricPlacement& placement, float gloss, cv::Mat& image);
 
 /// Whether render_region() uses its AVX2 path (eight pixels at a time) on
 /// this CPU; set_vector_renderer_enabled(false) forces the one-pixel path,

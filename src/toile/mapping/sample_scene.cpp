@@ -147,7 +147,7 @@ SampleScene make_sample_scene(const std::string& fabric_spec) {
   const int rows = 9, cols = 7;
   const float top = 244, bottom = 822;
   region.source_mesh =
-      make_grid_mesh(cv::Rect2f(kCentre - 120, top, 240, bottom - top), rows, cols);
+      make_control_mesh(cv::Rect2f(kCentre - 120, top, 240, bottom - top), rows, cols);
   region.dest_mesh = region.source_mesh;
   for (int r = 0; r < rows; ++r) {
     const float y = top + (bottom - top) * static_cast<float>(r) / (rows - 1);

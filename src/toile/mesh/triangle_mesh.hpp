@@ -1,6 +1,6 @@
 #pragma once
 // Indexed triangle meshes: bodies, and the draped garment on its way out.
-// Positions in metres, y up, right-handed (DESIGN.md, units); triangles
+// Positions in metres, y up, right-handed (docs/architecture.md, conventions); triangles
 // counter-clockwise seen from outside.
 
 #include <array>

@@ -492,7 +492,7 @@ Garment cloth_to_garment(const ClothGarment& cloth, double h) {
   std::map<std::string, std::map<std::pair<int, int>, int>> vertex_of;
   for (const ClothPiece& cp : cloth.pieces) {
     const GridNodes& nodes = nodes_of.emplace(cp.name, cloth_piece_nodes(cp, h)).first->second;
-    const PieceMesh mesh = build_grid_mesh(nodes, h);
+    const PieceMesh mesh = build_piece_mesh(nodes, h);
     Piece p;
     p.name = cp.name;
     auto& vertices = vertex_of[cp.name];

@@ -1,5 +1,5 @@
 #pragma once
-// The .cloth file of the paper's Table 1 (paper-notes §3.2): garments made of
+// The .cloth file of the paper's Table 1 (docs/paper.md §3.2): garments made of
 // pieces given as grid spans with corrections, and sewing records between
 // grid points of two pieces; optional sections carry what Table 1 cannot
 // (grid spacing, garment names, fabric, constraint points, arrangement).

@@ -187,7 +187,7 @@ GridNodes discretize_nodes(const Piece& piece, double h) {
   return nodes;
 }
 
-PieceMesh build_grid_mesh(const GridNodes& nodes, double h, const std::vector<Vec2>* outline,
+PieceMesh build_piece_mesh(const GridNodes& nodes, double h, const std::vector<Vec2>* outline,
                           const DartWedges& wedges) {
   // A quarter spacing of slack: boundary cells whose nodes moved onto a curved
   // outline stay, and a mesh rebuilt from .cloth spans (which has no outline)
@@ -300,7 +300,7 @@ PieceMesh build_grid_mesh(const GridNodes& nodes, double h, const std::vector<Ve
 }
 
 PieceMesh discretize_piece(const Piece& piece, double grid_cm, const DartWedges& wedges) {
-  return build_grid_mesh(discretize_nodes(piece, grid_cm), grid_cm, &piece.outline, wedges);
+  return build_piece_mesh(discretize_nodes(piece, grid_cm), grid_cm, &piece.outline, wedges);
 }
 
 std::vector<int> span_particles(const PieceMesh& mesh, const Piece& piece, OutlineSpan span) {

@@ -1,6 +1,6 @@
 #pragma once
 // The paper's discretisation of a 2D piece into a mass-spring cloth
-// (paper-notes §3.1): mass points are the grid points inside the outline
+// (docs/paper.md §3.1): mass points are the grid points inside the outline
 // (even-odd test) plus the outline's crossings with grid lines; each crossing
 // is associated with its nearest grid point, and that grid point is replaced
 // by the nearest of its associated crossings, which then represents them.
@@ -75,11 +75,11 @@ GridNodes discretize_nodes(const Piece& piece, double grid_cm);
 /// a triangle's centre or a quarter, half or three quarters along an edge)
 /// too, so a dart narrower than the slack is still cut. Particles in no
 /// triangle are dropped.
-PieceMesh build_grid_mesh(const GridNodes& nodes, double grid_cm,
+PieceMesh build_piece_mesh(const GridNodes& nodes, double grid_cm,
                           const std::vector<Vec2>* outline = nullptr,
                           const DartWedges& wedges = {});
 
-/// discretize_nodes() then build_grid_mesh(), with the darts' wedges
+/// discretize_nodes() then build_piece_mesh(), with the darts' wedges
 /// (dart_wedges).
 PieceMesh discretize_piece(const Piece& piece, double grid_cm, const DartWedges& wedges = {});
 

@@ -1,5 +1,5 @@
 #pragma once
-// Garments as 2D pattern pieces (paper-notes §3.1–3.3): pieces with outlines
+// Garments as 2D pattern pieces (docs/paper.md §3.1–3.3): pieces with outlines
 // in centimetres, named edges, seams between edge spans, constraint points
 // bound to body landmarks, and where each piece starts around the body.
 

@@ -1,8 +1,10 @@
-target_sources(toile_core PRIVATE
-  pattern/cloth_format.cpp
-  pattern/discretize.cpp
-  pattern/garment.cpp
-  pattern/piece_role.cpp
-  pattern/sample_garments.cpp
-)
-include(${CMAKE_CURRENT_SOURCE_DIR}/pattern/io_sources.cmake)
+# pattern/: garments, pieces, outlines, seams, darts and constraint points;
+# the paper's grid discretisation; the readers and writers of .cloth,
+# Toile's pattern JSON and the GarmentCode / Garment-Pattern-Generator JSON;
+# the sample garments.
+toile_module(pattern
+  SOURCES pattern/cloth_format.cpp pattern/discretize.cpp pattern/garment.cpp
+          pattern/piece_role.cpp pattern/sample_garments.cpp
+          pattern/json_reader.cpp pattern/pattern_json.cpp pattern/garmentcode.cpp
+          pattern/pattern_file.cpp
+  DEPENDS toile_base toile_geometry Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -3,7 +3,7 @@
 // of view) and the orbit camera that frames a bounding box from a given
 // azimuth and elevation, with the named views of the draping previews
 // (front, back, left, right, three-quarter). World units are metres, y up,
-// right-handed; bodies face +z, so the body's left is +x (DESIGN.md).
+// right-handed; bodies face +z, so the body's left is +x (docs/architecture.md).
 
 #include <array>
 #include <string_view>

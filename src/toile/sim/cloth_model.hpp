@@ -1,5 +1,5 @@
 #pragma once
-// The cloth as the simulator sees it (paper-notes §3.1–3.3): particles with
+// The cloth as the simulator sees it (docs/paper.md §3.1–3.3): particles with
 // their place on their pattern piece, springs between them, triangles, fixed
 // particles, constraint points and the seam pairs still to be sewn. The
 // pattern's garments (garment_cloth()) or make_grid_cloth() build one; it
@@ -39,7 +39,7 @@ struct Triangle {
   int piece = 0;
 };
 
-/// A constraint point (paper-notes §3.3): a particle held at a world position
+/// A constraint point (docs/paper.md §3.3): a particle held at a world position
 /// (m) during load phases, free during unload phases.
 struct ConstraintTarget {
   int particle = 0;

@@ -153,7 +153,7 @@ ClothSolver::ClothSolver(const ClothModel& model, const FabricsByPiece& fabrics,
   forces_.assign(state_.positions.size(), Eigen::Vector3d::Zero());
 }
 
-void ClothSolver::add_collider(const Collider& collider) {
+void ClothSolver::add_collider(Collider& collider) {
   colliders_.push_back(&collider);
 }
 
@@ -326,7 +326,7 @@ void ClothSolver::project_sliders() {
 }
 
 void ClothSolver::collide() {
-  for (const Collider* collider : colliders_) {
+  for (Collider* collider : colliders_) {
     collider->resolve(state_.previous_positions, state_.positions, weights_, contact_);
   }
 }

@@ -19,7 +19,7 @@
 namespace toile {
 
 enum class Integrator {
-  /// The paper's (paper-notes §3): spring forces and symplectic Euler
+  /// The paper's (docs/paper.md §3): spring forces and symplectic Euler
   /// (v += h·F/m, then x += h·v), with Provot's length correction.
   kExplicit,
   /// XPBD distance constraints, one iteration per substep (Macklin et al.
@@ -48,7 +48,7 @@ struct SolverSettings {
 };
 
 /// What a step applies. The paper's sewing alternates the two phases below
-/// (paper-notes §3.3); draping is a load phase.
+/// (docs/paper.md §3.3); draping is a load phase.
 struct StepMode {
   bool gravity = true;
   bool hold_constraints = true;   ///< hold constraint points at their targets
@@ -70,7 +70,7 @@ struct StepReport {
 
 /// The stiffness (N/m) the solvers give a spring. The fabric's stiffnesses
 /// are membrane values and the model's springs come from a square grid
-/// (paper-notes §3.1), so:
+/// (docs/paper.md §3.1), so:
 ///  - structural: a spring carries a strip as wide as it is long, so its
 ///    stiffness is the membrane's, warp_share · warp + (1 − warp_share) · weft;
 ///  - shear: the two diagonal springs of a square cell, each of stiffness G,
@@ -98,7 +98,7 @@ class ClothSolver {
               const SolverSettings& settings);
 
   /// Adds an obstacle; it must outlive the solver.
-  void add_collider(const Collider& collider);
+  void add_collider(Collider& collider);
 
   /// Advances settings.time_step in settings.substeps substeps. After the
   /// step, the stability guard checks every particle: a non-finite position
@@ -170,7 +170,7 @@ class ClothSolver {
   bool sliders_hold_ = false;        // the model is merged: sliders hold exactly
   double slider_alpha_tilde_ = 0.0;  // while sewing: a seam spring's compliance / h²
   std::vector<ConstraintTarget> constraints_;
-  std::vector<const Collider*> colliders_;
+  std::vector<Collider*> colliders_;
   ClothState state_, last_good_;
   std::vector<double> weights_;          // inverse masses in this step: held points get 0
   std::vector<Eigen::Vector3d> forces_;  // explicit integrator: spring forces (N)

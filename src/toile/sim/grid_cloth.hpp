@@ -1,5 +1,5 @@
 #pragma once
-// Rectangular pieces on a regular grid — the paper's discretization (paper-notes
+// Rectangular pieces on a regular grid — the paper's discretization (docs/paper.md
 // §3.1) of the simplest outline — and the assembling of pieces into one model.
 // Used by the tests and benchmarks, and as the shape of what the pattern
 // discretizer produces.

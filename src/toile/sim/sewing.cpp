@@ -37,7 +37,7 @@ double max_seam_gap(const std::vector<Eigen::Vector3d>& positions, const ClothMo
 }
 
 SewingReport sew(ClothModel& model, const FabricsByPiece& fabrics, const SolverSettings& settings,
-                 const SewingSettings& sewing, std::span<const Collider* const> colliders) {
+                 const SewingSettings& sewing, std::span<Collider* const> colliders) {
   if (sewing.unload_steps < 1 || sewing.load_steps < 1 || sewing.max_phases < 1 ||
       sewing.max_steps < 1 || !(sewing.gap_tolerance > 0.0)) {
     throw InputError(
@@ -47,7 +47,7 @@ SewingReport sew(ClothModel& model, const FabricsByPiece& fabrics, const SolverS
   SolverSettings sewing_settings = settings;
   sewing_settings.drag = sewing.drag;
   ClothSolver solver(with_seam_springs(model), fabrics, sewing_settings);
-  for (const Collider* c : colliders) solver.add_collider(*c);
+  for (Collider* c : colliders) solver.add_collider(*c);
 
   SewingReport report;
   const auto gap = [&] { return max_seam_gap(solver.state().positions, model); };

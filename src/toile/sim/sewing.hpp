@@ -1,5 +1,5 @@
 #pragma once
-// Sewing and merging (paper-notes §3.3): seam springs of rest length 0 pull the
+// Sewing and merging (docs/paper.md §3.3): seam springs of rest length 0 pull the
 // seam pairs together while the solver alternates unload phases (no gravity,
 // no constraint points, no length correction; many steps, the cloth relaxes)
 // and load phases (gravity, constraint points, length correction; fewer steps,
@@ -62,7 +62,7 @@ double max_seam_gap(const std::vector<Eigen::Vector3d>& positions, const ClothMo
 /// seam pairs stay, for merge_sewn_pieces(). Colliders must outlive the call.
 /// Throws InputError for an invalid model, fabrics or settings.
 SewingReport sew(ClothModel& model, const FabricsByPiece& fabrics, const SolverSettings& settings,
-                 const SewingSettings& sewing, std::span<const Collider* const> colliders = {});
+                 const SewingSettings& sewing, std::span<Collider* const> colliders = {});
 
 struct MergedCloth {
   ClothModel model;

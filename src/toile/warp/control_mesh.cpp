@@ -5,7 +5,7 @@
 
 namespace toile {
 
-ControlMesh make_grid_mesh(const cv::Rect2f& rect, int rows, int cols) {
+ControlMesh make_control_mesh(const cv::Rect2f& rect, int rows, int cols) {
   ControlMesh m;
   m.rows = std::max(rows, 2);
   m.cols = std::max(cols, 2);

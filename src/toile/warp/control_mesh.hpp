@@ -1,5 +1,5 @@
 #pragma once
-// Control meshes of the mesh warp (paper-notes §2.2, §2.4): a rows × cols grid
+// Control meshes of the mesh warp (docs/paper.md §2.2, §2.4): a rows × cols grid
 // of control points. The source mesh is generated as a regular grid; the
 // destination mesh has the same topology and is deformed by the user.
 
@@ -28,7 +28,7 @@ struct ControlMesh {
 /// A regular grid of `rows` × `cols` control points spanning `rect`
 /// (corners on the rectangle's corners); fewer than 2 rows or columns are
 /// raised to 2.
-ControlMesh make_grid_mesh(const cv::Rect2f& rect, int rows, int cols);
+ControlMesh make_control_mesh(const cv::Rect2f& rect, int rows, int cols);
 
 /// Axis-aligned bounds of the mesh's points.
 cv::Rect2f mesh_bounds(const ControlMesh& mesh);

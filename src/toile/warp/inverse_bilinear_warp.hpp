@@ -1,5 +1,5 @@
 #pragma once
-// The one-pass reverse mapping of the paper (paper-notes §2.2, Eq. 1): for
+// The one-pass reverse mapping of the paper (docs/paper.md §2.2, Eq. 1): for
 // each output pixel, find the destination cell that contains it and its
 // position (x, y) ∈ [0, 1]² in that cell by inverse bilinear interpolation,
 // then read the source point with the bilinear form of Eq. (1) over the

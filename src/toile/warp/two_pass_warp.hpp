@@ -1,5 +1,5 @@
 #pragma once
-// The paper's two-pass mesh warp (paper-notes §2.2; Smythe 1990, Wolberg,
+// The paper's two-pass mesh warp (docs/paper.md §2.2; Smythe 1990, Wolberg,
 // "Digital Image Warping", §7.5): pass 1 resamples every row into an
 // intermediate image whose mesh has the destination's x and the source's y;
 // pass 2 resamples every column of it into the output. Each pass is a 1D

@@ -1,4 +1,4 @@
-#include "toile/drape/placement.hpp"
+#include "toile/drape/body_placement.hpp"
 
 #include <algorithm>
 #include <array>

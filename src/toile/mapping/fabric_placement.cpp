@@ -1,11 +1,11 @@
-#include "toile/mapping/placement.hpp"
+#include "toile/mapping/fabric_placement.hpp"
 
 #include <cmath>
 #include <numbers>
 
 namespace toile {
 
-cv::Matx23d placement_transform(const Placement& placement, cv::Point2d origin,
+cv::Matx23d placement_transform(const FabricPlacement& placement, cv::Point2d origin,
                                 double texels_per_cm_x, double texels_per_cm_y) {
   // d = (p − origin) / px_per_cm in cm on the photo; with y pointing down, the
   // fabric turned counter-clockwise by θ on screen shows at d its own point

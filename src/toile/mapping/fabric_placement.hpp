@@ -9,7 +9,7 @@
 
 namespace toile {
 
-struct Placement {
+struct FabricPlacement {
   /// Photo pixels per centimetre of fabric on the (undeformed) source mesh.
   double px_per_cm = 10.0;
   /// Grain direction: the fabric's rotation, degrees counter-clockwise as
@@ -17,13 +17,13 @@ struct Placement {
   double rotation_deg = 0.0;
   /// Shift of the fabric, in centimetres of fabric along its own axes.
   cv::Point2d offset_cm{0.0, 0.0};
-  friend bool operator==(const Placement&, const Placement&) = default;
+  friend bool operator==(const FabricPlacement&, const FabricPlacement&) = default;
 };
 
 /// The affine map from a source-plane point (photo pixels) to level-0 texel
 /// coordinates of the fabric, with fabric texel (0, 0) at `origin` before the
 /// offset is applied.
-cv::Matx23d placement_transform(const Placement& placement, cv::Point2d origin,
+cv::Matx23d placement_transform(const FabricPlacement& placement, cv::Point2d origin,
                                 double texels_per_cm_x, double texels_per_cm_y);
 
 }  // namespace toile
