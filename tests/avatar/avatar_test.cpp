@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "avatar/body_checks.hpp"
+#include "test_util.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/error.hpp"
 
@@ -58,6 +59,9 @@ TEST(MakeAvatar, ImplausibleMeasurementsAreNamed) {
 class EverySize : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EverySize, ClosedOutwardMeasuredBody) {
+  if (GetParam() != std::string("women-38") && GetParam() != std::string("men-50")) {
+    TOILE_SKIP_UNDER_SANITIZERS("two sizes under ASan (5 s an avatar), every size in dev");
+  }
   const BodyMeasurements& m = avatar_size(GetParam()).measurements;
   const TriangleMesh body = make_avatar(m);
   EXPECT_NO_THROW(validate_mesh(body, "avatar"));
@@ -110,6 +114,9 @@ INSTANTIATE_TEST_SUITE_P(Sizes, EverySize,
 class NextSize : public ::testing::TestWithParam<std::pair<std::string, std::string>> {};
 
 TEST_P(NextSize, HasBiggerGirths) {
+  if (GetParam().first != "women-38") {
+    TOILE_SKIP_UNDER_SANITIZERS("one pair of sizes under ASan, every pair in dev");
+  }
   AvatarSettings coarse;
   coarse.resolution_m = 0.022;
   coarse.smoothing_iterations = 3;

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "avatar/body_checks.hpp"
+#include "test_util.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/avatar/landmarks.hpp"
 #include "toile/error.hpp"
@@ -46,6 +47,9 @@ class PosedAvatar : public ::testing::TestWithParam<Case> {};
 
 TEST_P(PosedAvatar, LandmarksFollowTheSkeleton) {
   const Case& c = GetParam();
+  if (c.arm_angle_deg < 90) {
+    TOILE_SKIP_UNDER_SANITIZERS("the T-poses under ASan, every pose in dev");
+  }
   const BodyMeasurements& m = avatar_size(c.size).measurements;
   const Avatar avatar = make_posed_avatar(m, {c.arm_angle_deg, c.leg_spread_deg});
   const auto topo = testing::topology(avatar.mesh);
