@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# The checks of the codebase itself (layering/, units/) are Python scripts.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 
 # Real third-party data beside the project (../shared/data); tests that need

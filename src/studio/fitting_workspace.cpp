@@ -4,21 +4,14 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QFileDialog>
-#include <QFormLayout>
 #include <QFutureWatcher>
-#include <QGroupBox>
-#include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QToolBar>
-#include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "studio/fitting_view.hpp"
 #include "studio/image_convert.hpp"
-#include "studio/theme.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/drape/drape_output.hpp"
 #include "toile/drape/fit_map.hpp"

@@ -3,13 +3,12 @@
 // with its camera bar.
 #include "studio/fitting_workspace.hpp"
 
-#include <cmath>
+#include <algorithm>
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFileDialog>
 #include <QFormLayout>
-#include <QFutureWatcher>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -17,16 +16,10 @@
 #include <QPushButton>
 #include <QToolBar>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include "studio/fitting_view.hpp"
-#include "studio/image_convert.hpp"
 #include "studio/theme.hpp"
 #include "toile/avatar/avatar.hpp"
-#include "toile/drape/drape_output.hpp"
-#include "toile/drape/fit_map.hpp"
-#include "toile/error.hpp"
-#include "toile/pattern/pattern_file.hpp"
 #include "toile/pattern/sample_garments.hpp"
 
 namespace toile::studio {
@@ -45,6 +38,8 @@ void FittingWorkspace::build_ui() {
   side->addWidget(build_export_group());
   side->addStretch(1);
   QToolBar* bar = build_view_and_bar();
+  // The bar's fit map button and the panel's box are one setting.
+  connect(fit_map_action_, &QAction::toggled, fit_map_box_, &QCheckBox::setChecked);
 
   auto* right = new QVBoxLayout;
   right->setContentsMargins(0, 0, 0, 0);
@@ -243,7 +238,6 @@ QToolBar* FittingWorkspace::build_view_and_bar() {
   bar->addSeparator();
   fit_map_action_ = bar->addAction(tr("Fit map"));
   fit_map_action_->setCheckable(true);
-  connect(fit_map_action_, &QAction::toggled, fit_map_box_, &QCheckBox::setChecked);
   auto* hint = new QLabel(tr("  Drag: orbit · Right drag: pan · Wheel: zoom"));
   hint->setObjectName("muted");
   bar->addWidget(hint);

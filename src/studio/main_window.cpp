@@ -2,31 +2,21 @@
 
 #include <cstdio>
 
-#include <QActionGroup>
 #include <QApplication>
-#include <QCloseEvent>
 #include <QDockWidget>
-#include <QFileDialog>
-#include <QFileInfo>
-#include <QFutureWatcher>
 #include <QInputDialog>
 #include <QLabel>
-#include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QScrollArea>
-#include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QToolBar>
-#include <QToolButton>
 #include <QUndoGroup>
 #include <QUndoView>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include "studio/bars.hpp"
 #include "studio/control_box.hpp"
-#include "studio/document_edits.hpp"
 #include "studio/fabric_window.hpp"
 #include "studio/fitting_view.hpp"
 #include "studio/fitting_workspace.hpp"
@@ -34,12 +24,10 @@
 #include "studio/pattern_workspace.hpp"
 #include "studio/photo_piece.hpp"
 #include "studio/preview.hpp"
-#include "studio/snap_region.hpp"
 #include "studio/theme.hpp"
 #include "studio/work_view.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/error.hpp"
-#include "toile/image/image_io.hpp"
 
 namespace fs = std::filesystem;
 

@@ -9,8 +9,6 @@
 #include <optional>
 #include <vector>
 
-#include <QAction>
-#include <QKeySequence>
 #include <QMainWindow>
 #include <QTimer>
 
@@ -20,6 +18,8 @@
 #include "studio/studio_document.hpp"
 #include "studio/work_view.hpp"
 
+class QAction;
+class QKeySequence;
 class QLabel;
 class QDockWidget;
 class QMenu;
@@ -130,14 +130,10 @@ class MainWindow : public QMainWindow {
                                    const std::filesystem::path& base_dir);
   void build_actions();
   void build_docks();
-  // An action with its icon (none when empty), shortcut and tooltip naming it.
-  QAction* new_action(const QString& icon, const QString& text, const QKeySequence& key);
+  // An action with its icon (none when empty), shortcut and a tooltip
+  // naming it, running `slot` (main_window_menus.cpp).
   template <typename Slot>
-  QAction* action(const QString& icon, const QString& text, const QKeySequence& key, Slot slot) {
-    QAction* a = new_action(icon, text, key);
-    connect(a, &QAction::triggered, this, slot);
-    return a;
-  }
+  QAction* action(const QString& icon, const QString& text, const QKeySequence& key, Slot slot);
   struct ViewActions {
     QMenu* menu;
     QList<QAction*> toggles;  // regions, meshes, original, split

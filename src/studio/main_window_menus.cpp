@@ -6,54 +6,33 @@
 
 #include <cstdio>
 
+#include <QAction>
 #include <QActionGroup>
-#include <QApplication>
-#include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFutureWatcher>
-#include <QInputDialog>
-#include <QLabel>
+#include <QKeySequence>
 #include <QMenuBar>
-#include <QMessageBox>
-#include <QProgressBar>
-#include <QScrollArea>
-#include <QSettings>
-#include <QStackedWidget>
-#include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoGroup>
-#include <QUndoView>
-#include <QtConcurrent/QtConcurrentRun>
 
-#include "studio/bars.hpp"
 #include "studio/control_box.hpp"
-#include "studio/document_edits.hpp"
-#include "studio/fabric_window.hpp"
-#include "studio/fitting_view.hpp"
-#include "studio/fitting_workspace.hpp"
-#include "studio/image_convert.hpp"
 #include "studio/pattern_workspace.hpp"
-#include "studio/photo_piece.hpp"
-#include "studio/preview.hpp"
-#include "studio/snap_region.hpp"
 #include "studio/theme.hpp"
-#include "studio/work_view.hpp"
-#include "toile/avatar/avatar.hpp"
-#include "toile/error.hpp"
-#include "toile/image/image_io.hpp"
 
 namespace fs = std::filesystem;
 
 namespace toile::studio {
 
-QAction* MainWindow::new_action(const QString& icon, const QString& text, const QKeySequence& key) {
+template <typename Slot>
+QAction* MainWindow::action(const QString& icon, const QString& text, const QKeySequence& key,
+                            Slot slot) {
   auto* a = new QAction(icon.isEmpty() ? QIcon() : theme::icon(icon), text, this);
   a->setShortcut(key);
   a->setToolTip(
       key.isEmpty() ? text : QString("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
+  connect(a, &QAction::triggered, this, slot);
   return a;
 }
 

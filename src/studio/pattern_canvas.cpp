@@ -214,15 +214,15 @@ void PatternCanvas::draw_pieces(QPainter& p) const {
 
 void PatternCanvas::draw_seams(QPainter& p) const {
   // Seams: each side along its span with an arrow at its end; dashed
-  // lines join the ends that meet. Red, with the difference, when the
-  // lengths do not match.
+  // lines join the ends that meet. Red, with both lengths, when the drape
+  // would refuse the seam (its sides differ more than any gather).
   for (std::size_t i = 0; i < garment_->seams.size(); ++i) {
     const Seam& s = garment_->seams[i];
     const Piece *pa = garment_->find_piece(s.a.piece), *pb = garment_->find_piece(s.b.piece);
     if (!pa || !pb) continue;
     const std::vector<Vec2> a = span_points(*pa, s.a.span), b = span_points(*pb, s.b.span);
     const SeamCheck check = check_seam(*garment_, s);
-    const bool bad = seam_refused(check);
+    const bool bad = check.beyond_gather();
     const QColor c = bad ? theme::kError : seam_colour(static_cast<int>(i));
     p.setPen(QPen(c, 3.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     for (const auto* side : {&a, &b}) {

@@ -145,7 +145,7 @@ void lay_out_pieces(Garment& garment, double gap_cm) {
 
 std::string seam_fit(const SeamCheck& check) {
   char text[96];
-  if (seam_refused(check)) {
+  if (check.beyond_gather()) {
     std::snprintf(text, sizeof text, "\u26a0 %.1f:1, more than any gather (%.0f:1)",
                   check.gather_ratio(), kMaxGatherRatio);
   } else if (check.gathered()) {
@@ -156,10 +156,6 @@ std::string seam_fit(const SeamCheck& check) {
     return {};
   }
   return text;
-}
-
-bool seam_refused(const SeamCheck& check) {
-  return check.gather_ratio() > kMaxGatherRatio;
 }
 
 void remove_piece(Garment& garment, int index) {

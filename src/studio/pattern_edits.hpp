@@ -77,7 +77,5 @@ inline constexpr double kSeamMismatchCm = 1.0;
 /// at a ratio a seam takes as ease; "gathered 1.30:1" up to kMaxGatherRatio;
 /// and, refused by the drape, "⚠ 5.2:1, more than any gather (4:1)".
 std::string seam_fit(const SeamCheck& check);
-/// Whether the drape refuses the seam: its sides differ more than any gather.
-bool seam_refused(const SeamCheck& check);
 
 }  // namespace toile::studio

@@ -1,19 +1,10 @@
 #include "studio/pattern_workspace.hpp"
 
-#include <QActionGroup>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
-#include <QFormLayout>
-#include <QGroupBox>
-#include <QHBoxLayout>
-#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
-#include <QPushButton>
-#include <QToolBar>
 #include <QToolButton>
-#include <QVBoxLayout>
 
 #include "studio/pattern_edits.hpp"
 #include "studio/theme.hpp"
@@ -144,7 +135,7 @@ void PatternWorkspace::refresh_lists() {
                                           QString::fromStdString(s.b.piece));
     try {
       const SeamCheck c = check_seam(garment_, s);
-      const bool bad = seam_refused(c);
+      const bool bad = c.beyond_gather();
       const std::string fit = seam_fit(c);
       text += QString("   %1 / %2 cm%3%4")
                   .arg(c.length_a_cm, 0, 'f', 1)

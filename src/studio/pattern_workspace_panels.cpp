@@ -20,10 +20,6 @@
 #include "studio/pattern_edits.hpp"
 #include "studio/theme.hpp"
 #include "toile/error.hpp"
-#include "toile/pattern/cloth_format.hpp"
-#include "toile/pattern/pattern_file.hpp"
-#include "toile/pattern/pattern_json.hpp"
-#include "toile/pattern/sample_garments.hpp"
 
 namespace toile::studio {
 

@@ -141,7 +141,7 @@ bool draw_tool_icon(QPainter& p, const QString& name, const QPen& pen, const QCo
 }
 
 // The document commands' icons (new, open, save, export, undo, redo).
-bool draw_document_icon(QPainter& p, const QString& name, const QPen& /*pen*/, const QColor& accent) {
+bool draw_document_icon(QPainter& p, const QString& name, const QColor& accent) {
   if (name == "new" || name == "open" || name == "save" || name == "export") {
     if (name == "open") {
       p.drawPath(path_through({{4, 9}, {12, 9}, {14, 12}, {27, 12}, {27, 26}, {4, 26}}, true));
@@ -178,7 +178,7 @@ bool draw_document_icon(QPainter& p, const QString& name, const QPen& /*pen*/, c
 }
 
 // The view commands' icons (fit, 1:1, zoom, regions, original, split).
-bool draw_view_icon(QPainter& p, const QString& name, const QPen& /*pen*/, const QColor& accent) {
+bool draw_view_icon(QPainter& p, const QString& name, const QColor& accent) {
   if (name == "fit") {
     for (const auto& [x, y, dx, dy] : {std::tuple{5, 5, 1, 1}, std::tuple{27, 5, -1, 1},
                                        std::tuple{5, 27, 1, -1}, std::tuple{27, 27, -1, -1}}) {
@@ -216,7 +216,7 @@ bool draw_view_icon(QPainter& p, const QString& name, const QPen& /*pen*/, const
 }
 
 // The workspaces' icons (simulate, pattern, fitting).
-bool draw_workspace_icon(QPainter& p, const QString& name, const QPen& pen, const QColor& /*accent*/) {
+bool draw_workspace_icon(QPainter& p, const QString& name, const QPen& pen) {
   if (name == "simulate") {
     p.setBrush(QColor(225, 225, 230));
     p.drawPath(path_through({{10, 6}, {26, 16}, {10, 26}}, true));
@@ -247,10 +247,9 @@ void draw(QPainter& p, const QString& name) {
   p.setPen(pen);
   p.setBrush(Qt::NoBrush);
   const QColor accent = kAccent.lighter(130);
-  for (const auto draw_group :
-       {draw_tool_icon, draw_document_icon, draw_view_icon, draw_workspace_icon}) {
-    if (draw_group(p, name, pen, accent)) return;
-  }
+  // Each group draws its own icons and says whether the name was one of them.
+  draw_tool_icon(p, name, pen, accent) || draw_document_icon(p, name, accent) ||
+      draw_view_icon(p, name, accent) || draw_workspace_icon(p, name, pen);
 }
 
 }  // namespace

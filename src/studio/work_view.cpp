@@ -7,7 +7,6 @@
 #include <QKeyEvent>
 #include <QNativeGestureEvent>
 #include <QPainter>
-#include <QPainterPath>
 #include <QPinchGesture>
 #include <QScrollBar>
 #include <QWheelEvent>

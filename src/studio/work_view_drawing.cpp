@@ -78,7 +78,7 @@ void WorkView::drawForeground(QPainter* painter, const QRectF&) {
 
 // A measure's points and the line between them.
 void WorkView::draw_measure(QPainter* painter, const ToView& v) const {
-  if (!(!measure_.empty())) return;
+  if (measure_.empty()) return;
   painter->setPen(QPen(theme::kAccent, 2.0));
   if (measure_.size() == 2) painter->drawLine(v(measure_[0]), v(measure_[1]));
   painter->setBrush(Qt::white);
@@ -88,9 +88,9 @@ void WorkView::draw_measure(QPainter* painter, const ToView& v) const {
 
 // Every region's outline (dashed), the selected one filled and named on a tag.
 void WorkView::draw_regions(QPainter* painter, const ToView& v) const {
+  if (!show_regions_ && tool_ != Tool::kSelect && tool_ != Tool::kRegion) return;
   const MappingDocument& d = shown_doc();
   const int sel = doc_->selected();
-  if (!(show_regions_ || tool_ == Tool::kSelect || tool_ == Tool::kRegion)) return;
   for (std::size_t i = 0; i < d.regions.size(); ++i) {
     const RegionShape& s = d.regions[i].shape;
     const bool is_sel = static_cast<int>(i) == sel;
@@ -132,7 +132,7 @@ void WorkView::draw_regions(QPainter* painter, const ToView& v) const {
 // The select tool's handles on the selected region's outline points.
 void WorkView::draw_outline_handles(QPainter* painter, const ToView& v) const {
   const RegionSpec* region = shown_selected();
-  if (!(region && tool_ == Tool::kSelect)) return;
+  if (!region || tool_ != Tool::kSelect) return;
   painter->setBrush(Qt::white);
   painter->setPen(QPen(theme::kAccent, 1.5));
   for (std::size_t i = 0; i < region->shape.outline.size(); ++i) {
@@ -145,7 +145,7 @@ void WorkView::draw_outline_handles(QPainter* painter, const ToView& v) const {
 // The selected region's destination mesh, its picked points, a refused move and the falloff.
 void WorkView::draw_mesh(QPainter* painter, const ToView& v) const {
   const RegionSpec* region = shown_selected();
-  if (!(region && (show_meshes_ || tool_ == Tool::kMesh))) return;
+  if (!region || (!show_meshes_ && tool_ != Tool::kMesh)) return;
   const ControlMesh& m = region->dest_mesh;
   painter->setPen(QPen(QColor(120, 220, 255, 200), 1.0));
   for (int r = 0; r < m.rows; ++r) {
@@ -182,7 +182,7 @@ void WorkView::draw_mesh(QPainter* painter, const ToView& v) const {
 
 // The outline being drawn with the region tool, to the cursor.
 void WorkView::draw_draft(QPainter* painter, const ToView& v) const {
-  if (!(!draft_.empty())) return;
+  if (draft_.empty()) return;
   QPolygonF line = v(draft_);
   const bool closable = draft_.size() >= 3 && cv::norm(cursor_ - draft_.front()) <= grab_radius();
   if (cursor_.x >= 0) line << (closable ? v(draft_.front()) : v(cursor_));
@@ -198,7 +198,7 @@ void WorkView::draw_draft(QPainter* painter, const ToView& v) const {
 
 // The rubber band of a box selection or of the snap tool.
 void WorkView::draw_band(QPainter* painter, const ToView& v) const {
-  if (!(drag_ == Drag::kRubberBand || drag_ == Drag::kSnapRect)) return;
+  if (drag_ != Drag::kRubberBand && drag_ != Drag::kSnapRect) return;
   const QRectF r = v.transform.mapRect(band_);
   painter->setBrush(QColor(255, 255, 255, 24));
   painter->setPen(QPen(Qt::white, 1.0, Qt::DashLine));
@@ -207,7 +207,7 @@ void WorkView::draw_band(QPainter* painter, const ToView& v) const {
 
 // The before/after split line with its handle and labels.
 void WorkView::draw_split_line(QPainter* painter, const ToView& v) const {
-  if (!(split_ && !result_levels_.empty())) return;
+  if (!split_ || result_levels_.empty()) return;
   const QPointF top = v.transform.map(QPointF(split_x_, 0));
   const QPointF bottom = v.transform.map(QPointF(split_x_, sceneRect().height()));
   painter->setPen(QPen(Qt::white, 2.0));

@@ -54,7 +54,6 @@ toile_layering_probe(render toile/mesh/triangle_mesh.hpp FORBIDDEN)
 toile_layering_probe(catalog toile/drape/drape.hpp FORBIDDEN)
 
 # The graph drawn in docs/architecture.md is the build's.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME Layering.TheDrawnGraphIsTheBuilds
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_module_graph.py
                  ${PROJECT_SOURCE_DIR})

@@ -298,9 +298,9 @@ TEST(SeamFit, SaysEasedGatheredOrRefused) {
   EXPECT_EQ(seam_fit({50.0, 50.4}), "");
   EXPECT_EQ(seam_fit({90.0, 91.5}), "eased 1.5 cm");
   EXPECT_EQ(seam_fit({28.7, 22.0}), "gathered 1.30:1");
-  EXPECT_FALSE(seam_refused({28.7, 22.0}));
+  EXPECT_FALSE((SeamCheck{28.7, 22.0}.beyond_gather()));
   EXPECT_EQ(seam_fit({60.0, 3.0}), "\u26a0 20.0:1, more than any gather (4:1)");
-  EXPECT_TRUE(seam_refused({60.0, 3.0}));
+  EXPECT_TRUE((SeamCheck{60.0, 3.0}.beyond_gather()));
 }
 
 // GarmentCode's jumpsuit, its twelve panels each drawn round its own

@@ -2,7 +2,6 @@
 # file in 600 lines unless it says why at its top (check_unit_sizes.py). The
 # checker is also run on a unit made too long here, so that it is seen to
 # fail.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME UnitSizes.EveryUnitInSrcFitsItsLimits
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/units/check_unit_sizes.py
                  ${PROJECT_SOURCE_DIR}/src)

@@ -169,8 +169,10 @@ template <class Visit>
 void BodyCollider::for_each_candidate(std::span<const int> ids, std::span<const FloatBox> id_boxes,
                                       Visit&& visit, std::int64_t& tests) const {
   if (settings_.use_octree) {
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      visit(ids[i], id_boxes.empty() ? boxes_[static_cast<std::size_t>(ids[i])] : id_boxes[i]);
+    if (id_boxes.empty()) {
+      for (const int t : ids) visit(t, boxes_[static_cast<std::size_t>(t)]);
+    } else {
+      for (std::size_t i = 0; i < ids.size(); ++i) visit(ids[i], id_boxes[i]);
     }
     tests += static_cast<std::int64_t>(ids.size());
   } else {
@@ -463,8 +465,7 @@ void BodyCollider::resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3
 
 void BodyCollider::resolve(std::span<const Eigen::Vector3d> previous,
                            std::span<Eigen::Vector3d> predicted,
-                           std::span<const double> inverse_masses,
-                           const ContactParams& contact) {
+                           std::span<const double> inverse_masses, const ContactParams& contact) {
   calls_.fetch_add(1, std::memory_order_relaxed);
   if (caches_.size() != predicted.size()) caches_.assign(predicted.size(), ParticleCache{});
   if (triangles_.empty()) return;

@@ -4,8 +4,7 @@ namespace toile {
 
 void PlaneCollider::resolve(std::span<const Eigen::Vector3d> previous,
                             std::span<Eigen::Vector3d> predicted,
-                            std::span<const double> inverse_masses,
-                            const ContactParams& contact) {
+                            std::span<const double> inverse_masses, const ContactParams& contact) {
   const double floor = height_ + contact.offset;
   for (std::size_t i = 0; i < predicted.size(); ++i) {
     Eigen::Vector3d& p = predicted[i];

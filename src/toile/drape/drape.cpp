@@ -188,7 +188,7 @@ ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
   validate_garment(garment, std::numeric_limits<double>::infinity());
   for (const Seam& seam : garment.seams) {
     const SeamCheck c = check_seam(garment, seam);
-    if (c.gather_ratio() > kMaxGatherRatio) {
+    if (c.beyond_gather()) {
       char line[200];
       std::snprintf(line, sizeof line,
                     "its sides are %.1f and %.1f cm long, a gather of %.1f:1, more than any "

@@ -16,8 +16,8 @@
 
 #include "toile/collide/body_collider.hpp"
 #include "toile/drape/body.hpp"
-#include "toile/drape/drape_quality.hpp"
 #include "toile/drape/body_placement.hpp"
+#include "toile/drape/drape_quality.hpp"
 #include "toile/pattern/garment.hpp"
 #include "toile/sim/cloth_model.hpp"
 #include "toile/sim/cloth_solver.hpp"

@@ -188,7 +188,7 @@ GridNodes discretize_nodes(const Piece& piece, double h) {
 }
 
 PieceMesh build_piece_mesh(const GridNodes& nodes, double h, const std::vector<Vec2>* outline,
-                          const DartWedges& wedges) {
+                           const DartWedges& wedges) {
   // A quarter spacing of slack: boundary cells whose nodes moved onto a curved
   // outline stay, and a mesh rebuilt from .cloth spans (which has no outline)
   // is the same; notches and darts narrower than that are bridged.

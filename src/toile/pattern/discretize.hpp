@@ -76,8 +76,8 @@ GridNodes discretize_nodes(const Piece& piece, double grid_cm);
 /// too, so a dart narrower than the slack is still cut. Particles in no
 /// triangle are dropped.
 PieceMesh build_piece_mesh(const GridNodes& nodes, double grid_cm,
-                          const std::vector<Vec2>* outline = nullptr,
-                          const DartWedges& wedges = {});
+                           const std::vector<Vec2>* outline = nullptr,
+                           const DartWedges& wedges = {});
 
 /// discretize_nodes() then build_piece_mesh(), with the darts' wedges
 /// (dart_wedges).

@@ -179,6 +179,8 @@ struct SeamCheck {
                        : std::numeric_limits<double>::infinity();
   }
   bool gathered() const { return gather_ratio() > kGatherThreshold; }
+  /// Sides differing more than any gather: the drape refuses the seam.
+  bool beyond_gather() const { return gather_ratio() > kMaxGatherRatio; }
 };
 SeamCheck check_seam(const Garment& garment, const Seam& seam);
 
