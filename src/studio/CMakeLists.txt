@@ -6,6 +6,7 @@
 # (toile_render, EGL) on a render thread and drapes with toile_drape.
 add_library(toile_studio_lib STATIC
   asset_library.cpp
+  autosave.cpp
   bars.cpp
   control_box.cpp
   document_edits.cpp
@@ -17,8 +18,10 @@ add_library(toile_studio_lib STATIC
   image_convert.cpp
   low_priority.cpp
   main_window.cpp
-  main_window_documents.cpp
   main_window_menus.cpp
+  mapping_documents.cpp
+  mapping_workspace.cpp
+  mapping_workspace_actions.cpp
   mesh_edit.cpp
   pattern_canvas.cpp
   pattern_edits.cpp
@@ -28,6 +31,7 @@ add_library(toile_studio_lib STATIC
   piece_fabrics.cpp
   preview.cpp
   recovery.cpp
+  screenshot.cpp
   render_service.cpp
   snap_region.cpp
   studio_document.cpp

@@ -22,6 +22,7 @@
 #include "studio/fitting_workspace.hpp"
 #include "studio/main_window.hpp"
 #include "studio/pattern_workspace.hpp"
+#include "studio/screenshot.hpp"
 #include "studio/theme.hpp"
 #include "toile/avatar/avatar.hpp"
 
@@ -109,11 +110,13 @@ int main(int argc, char** argv) {
     return usage("give one of a document, --drape and --pattern");
   toile::studio::MainWindow window(options);
   window.resize(width, height);
+  // First, so that an error opening what is asked for ends the screenshot run.
+  toile::studio::Screenshot* shot =
+      screenshot.empty() ? nullptr : new toile::studio::Screenshot(&window, screenshot);
   if (!drape.empty()) {
     toile::studio::FittingWorkspace* fitting = window.fitting();
     window.set_workspace(toile::studio::Workspace::kFitting);
-    // First, so that an error opening the garment ends the screenshot run.
-    if (!screenshot.empty()) window.screenshot_fitting_when_shown(screenshot, simulate);
+    if (shot) shot->when_garment_shown(simulate);
     fitting->open_garment(drape);
     for (const auto& [piece, preset] : piece_fabrics) fitting->set_piece_fabric(piece, preset);
     if (simulate) fitting->simulate();
@@ -127,22 +130,23 @@ int main(int argc, char** argv) {
   }
   if (!pattern.empty()) {
     window.set_workspace(toile::studio::Workspace::kPattern);
-    if (!window.pattern()->open(pattern) && !screenshot.empty()) return 1;
+    if (!window.pattern()->open(pattern) && shot) return 1;
     window.show();
-    if (!screenshot.empty()) window.screenshot_after_show(screenshot);
+    if (shot) shot->after_show();
     return app.exec();
   }
-  if (!screenshot.empty()) window.screenshot_when_ready(screenshot);
+  toile::studio::MappingWorkspace* mapping = window.mapping();
+  if (shot) shot->when_mapped();
   if (!document.empty()) {
-    window.open_document(document);
+    mapping->open_document(document);
   } else {
-    const auto& photos = window.style_bar()->photos();
-    if (!photos.empty()) window.open_photo(photos.front());
+    const auto& photos = mapping->style_bar()->photos();
+    if (!photos.empty()) mapping->open_photo(photos.front());
   }
   if (tool) {
     // After the document: a new one starts with the region tool.
-    QObject::connect(&window, &toile::studio::MainWindow::loaded, &window,
-                     [&window, t = *tool] { window.set_tool(t); });
+    QObject::connect(mapping, &toile::studio::MappingWorkspace::loaded, mapping,
+                     [mapping, t = *tool] { mapping->set_tool(t); });
   }
   window.show();
   return app.exec();

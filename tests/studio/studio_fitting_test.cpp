@@ -367,6 +367,10 @@ class StudioFittingTest : public QObject {
       QCoreApplication::processEvents();
       QCOMPARE(view_bar->isVisible(), is_3d);
       QCOMPARE(fit_button->isVisible(), w == Workspace::kMapping);
+      // The mapping's tools and document commands, keys included, too: the
+      // pattern workspace has a V key and a Save of its own.
+      for (QAction* a : window_->mapping()->actions().tools + window_->mapping()->actions().file)
+        QCOMPARE(a->isVisible(), w == Workspace::kMapping);
     }
   }
 

@@ -45,8 +45,8 @@ class StudioGuiTest : public QObject {
   std::unique_ptr<MainWindow> window_;
   fs::path photo_;
 
-  WorkView* view() { return window_->work_view(); }
-  StudioDocument& doc() { return window_->document(); }
+  WorkView* view() { return window_->mapping()->work_view(); }
+  StudioDocument& doc() { return window_->mapping()->document(); }
 
   QPoint at(cv::Point2f p) { return view()->mapFromScene(QPointF(p.x, p.y)); }
   cv::Point2f photo_at(QPoint v) {
@@ -73,7 +73,8 @@ class StudioGuiTest : public QObject {
     mouse(QEvent::MouseButtonRelease, to, Qt::NoButton, mods);
   }
   void wait_rendered() {
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->renderer().busy() && !window_->busy(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->mapping()->renderer().busy() && !window_->mapping()->busy(),
+                             60000);
     QCoreApplication::processEvents();
   }
   // A fresh window on an untitled document of the sample photo, no regions.
@@ -81,8 +82,8 @@ class StudioGuiTest : public QObject {
     window_ = std::make_unique<MainWindow>(options());
     window_->resize(1400, 900);
     window_->show();
-    QSignalSpy loaded(window_.get(), &MainWindow::loaded);
-    window_->new_document(photo);
+    QSignalSpy loaded(window_->mapping(), &MappingWorkspace::loaded);
+    window_->mapping()->new_document(photo);
     QVERIFY(loaded.wait(30000));
     wait_rendered();
   }
@@ -180,8 +181,8 @@ class StudioGuiTest : public QObject {
 
   void generate_mesh_from_the_control_box() {
     draw_region();
-    window_->control_box()->set_mesh_size(3, 4);
-    window_->control_box()->generate_mesh();
+    window_->mapping()->control_box()->set_mesh_size(3, 4);
+    window_->mapping()->control_box()->generate_mesh();
     const RegionSpec& r = doc().doc().regions[0];
     QCOMPARE(r.source_mesh.rows, 3);
     QCOMPARE(r.source_mesh.cols, 4);
@@ -212,7 +213,7 @@ class StudioGuiTest : public QObject {
   void drag_with_falloff_moves_neighbours_less() {
     draw_region();
     view()->set_tool(Tool::kMesh);
-    auto* falloff = window_->control_box()->findChildren<QDoubleSpinBox*>().last();
+    auto* falloff = window_->mapping()->control_box()->findChildren<QDoubleSpinBox*>().last();
     QVERIFY(falloff->specialValueText() == "off");
     falloff->setValue(150);
     const ControlMesh before = doc().doc().regions[0].dest_mesh;
@@ -258,7 +259,7 @@ class StudioGuiTest : public QObject {
 
   void pick_a_fabric_and_a_colour() {
     draw_region();
-    FabricBar* bar = window_->fabric_bar();
+    FabricBar* bar = window_->mapping()->fabric_bar();
     int stripes = -1;
     for (std::size_t i = 0; i < bar->fabrics().size(); ++i) {
       if (bar->fabrics()[i].name == "stripes") stripes = static_cast<int>(i);
@@ -275,7 +276,7 @@ class StudioGuiTest : public QObject {
                       cv::NORM_INF),
              0.0);
     wait_rendered();
-    emit window_->color_bar()->color_picked(QColor("#1d3557"));
+    emit window_->mapping()->color_bar()->color_picked(QColor("#1d3557"));
     QCOMPARE(doc().doc().regions[0].color, std::optional<cv::Vec3b>(cv::Vec3b(0x57, 0x35, 0x1d)));
     QVERIFY(doc().doc().regions[0].fabric_id.empty());
   }
@@ -284,14 +285,14 @@ class StudioGuiTest : public QObject {
     std::vector<MappingDocument> states{doc().doc()};
     draw_region();
     states.push_back(doc().doc());
-    window_->control_box()->set_mesh_size(4, 3);
-    window_->control_box()->generate_mesh();
+    window_->mapping()->control_box()->set_mesh_size(4, 3);
+    window_->mapping()->control_box()->generate_mesh();
     states.push_back(doc().doc());
     view()->set_tool(Tool::kMesh);
     const QPoint from = at(doc().doc().regions[0].dest_mesh.at(1, 1));
     drag(from, from + QPoint(7, -5));
     states.push_back(doc().doc());
-    window_->fabric_bar()->pick(0);
+    window_->mapping()->fabric_bar()->pick(0);
     states.push_back(doc().doc());
     doc().edit_selected("scale", [](RegionSpec& r) { r.placement.px_per_cm = 3.25; });
     states.push_back(doc().doc());
@@ -309,25 +310,25 @@ class StudioGuiTest : public QObject {
 
   void save_reopen_compare() {
     draw_region();
-    window_->fabric_bar()->pick(0);
+    window_->mapping()->fabric_bar()->pick(0);
     view()->set_tool(Tool::kMesh);
     const QPoint from = at(doc().doc().regions[0].dest_mesh.at(1, 1));
     drag(from, from + QPoint(6, 4));
     const MappingDocument saved = doc().doc();
     fs::create_directories(tmp_->path() / "looks");
     const fs::path file = tmp_->path() / "looks" / "look.xml";
-    QVERIFY(window_->save_to(file));
+    QVERIFY(window_->mapping()->save_to(file));
     QVERIFY(!doc().modified());
     // The file names the photo relative to its own folder.
     QCOMPARE(load_mapping_document(file).photo_href, std::string("../model.png"));
     // Opened again in a second window, it is the same document.
     MainWindow other(options());
-    QSignalSpy loaded(&other, &MainWindow::loaded);
-    other.open_document(file);
+    QSignalSpy loaded(other.mapping(), &MappingWorkspace::loaded);
+    other.mapping()->open_document(file);
     QVERIFY(loaded.wait(30000));
-    QVERIFY(other.document().doc() == saved);
-    QCOMPARE(other.document().file(), file);
-    other.renderer().wait_idle();
+    QVERIFY(other.mapping()->document().doc() == saved);
+    QCOMPARE(other.mapping()->document().file(), file);
+    other.mapping()->renderer().wait_idle();
   }
 
   void open_error_keeps_the_document() {
@@ -337,8 +338,8 @@ class StudioGuiTest : public QObject {
     {
       std::ofstream(bad) << "<toile-mapping version=\"2\"><photo href=\"x.png\"/></toile-mapping>";
     }
-    window_->open_document(bad);
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->busy(), 20000);
+    window_->mapping()->open_document(bad);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->mapping()->busy(), 20000);
     QVERIFY(doc().doc() == before);
     QVERIFY(
         window_->statusBar()->currentMessage().contains("unsupported mapping document version"));
@@ -351,16 +352,16 @@ class StudioGuiTest : public QObject {
     draw_region();
     QTRY_VERIFY_WITH_TIMEOUT(fs::exists(rec), 5000);
     QVERIFY(load_mapping_document(rec) == doc().doc());
-    QVERIFY(window_->save_to(tmp_->path() / "saved.xml"));
+    QVERIFY(window_->mapping()->save_to(tmp_->path() / "saved.xml"));
     QVERIFY(!fs::exists(rec));
   }
 
   void export_writes_the_full_resolution_result() {
     draw_region();
-    window_->fabric_bar()->pick(0);
+    window_->mapping()->fabric_bar()->pick(0);
     const fs::path out = tmp_->path() / "result.jpg";
-    QSignalSpy exported(window_.get(), &MainWindow::exported);
-    window_->export_to(out);
+    QSignalSpy exported(window_->mapping(), &MappingWorkspace::exported);
+    window_->mapping()->export_to(out);
     QVERIFY(exported.wait(60000));
     QCOMPARE(exported.front().front().toBool(), true);
     const cv::Mat img = load_image(out);
@@ -375,7 +376,7 @@ class StudioGuiTest : public QObject {
 
   void dropped_image_becomes_a_catalog_fabric() {
     draw_region();
-    FabricBar* bar = window_->fabric_bar();
+    FabricBar* bar = window_->mapping()->fabric_bar();
     const std::size_t before = bar->fabrics().size();
     const fs::path denim = tmp_->path() / "selvedge.png";
     cv::Mat img(64, 64, CV_8UC3, cv::Scalar(120, 60, 30));
@@ -404,7 +405,7 @@ class StudioGuiTest : public QObject {
 
   void snap_tool_outlines_the_dress() {
     view()->set_tool(Tool::kSnap);
-    QSignalSpy snapped(window_.get(), &MainWindow::snapped);
+    QSignalSpy snapped(window_->mapping(), &MappingWorkspace::snapped);
     drag(at({190, 220}), at({580, 840}));
     QVERIFY(snapped.wait(30000));
     QCOMPARE(snapped.front().front().toBool(), true);
@@ -439,13 +440,13 @@ class StudioGuiTest : public QObject {
     answer.start(20);
     MainWindow recovered(o);
     QTRY_VERIFY_WITH_TIMEOUT(asked, 10000);
-    QTRY_VERIFY_WITH_TIMEOUT(recovered.document().doc() == crashed, 10000);
-    QVERIFY(recovered.document().modified());
-    QCOMPARE(recovered.document().file(), tmp_->path() / "look.xml");
+    QTRY_VERIFY_WITH_TIMEOUT(recovered.mapping()->document().doc() == crashed, 10000);
+    QVERIFY(recovered.mapping()->document().modified());
+    QCOMPARE(recovered.mapping()->document().file(), tmp_->path() / "look.xml");
     // The crashed process's file is gone; the recovery is this process's now.
     QVERIFY(!fs::exists(tmp_->path() / "recovery" / "recovery-99999999.xml"));
-    recovered.document().undo_stack()->setClean();
-    recovered.renderer().wait_idle();
+    recovered.mapping()->document().undo_stack()->setClean();
+    recovered.mapping()->renderer().wait_idle();
   }
 
   void tool_shortcuts() {
@@ -492,7 +493,7 @@ class StudioGuiTest : public QObject {
 
   void compare_shows_the_original() {
     draw_region();
-    window_->fabric_bar()->pick(0);
+    window_->mapping()->fabric_bar()->pick(0);
     wait_rendered();
     doc().select(-1);  // no tinted selection over the region
     view()->set_show_regions(false);
@@ -568,9 +569,9 @@ class StudioGuiTest : public QObject {
     mouse(QEvent::MouseButtonPress, from, Qt::LeftButton);
     mouse(QEvent::MouseMove, from + QPoint(6, 3), Qt::LeftButton);
     // While the button is held, what arrives is the preview.
-    QSignalSpy rendered(&window_->renderer(), &RenderService::rendered);
+    QSignalSpy rendered(&window_->mapping()->renderer(), &RenderService::rendered);
     QVERIFY(rendered.wait(30000));
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->renderer().busy(), 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->mapping()->renderer().busy(), 30000);
     QVERIFY(!view()->showing_full_result());
     mouse(QEvent::MouseButtonRelease, from + QPoint(6, 3), Qt::NoButton);
     wait_rendered();

@@ -423,12 +423,12 @@ class StudioPatternTest : public QObject {
     save_image(dir / "model.png", scene.photo);
     scene.document.photo_href = "model.png";
     save_mapping_document(scene.document, dir / "document.xml");
-    QSignalSpy loaded(&window, &MainWindow::loaded);
-    window.open_document(dir / "document.xml");
+    QSignalSpy loaded(window.mapping(), &MappingWorkspace::loaded);
+    window.mapping()->open_document(dir / "document.xml");
     QVERIFY(loaded.wait(30000));
-    QVERIFY(!window.document().doc().regions.empty());
-    window.document().select(0);
-    const RegionSpec& r = window.document().doc().regions[0];
+    QVERIFY(!window.mapping()->document().doc().regions.empty());
+    window.mapping()->document().select(0);
+    const RegionSpec& r = window.mapping()->document().doc().regions[0];
     const cv::Rect2f bounds = polygon_bounds(r.shape.outline);
     QVERIFY(window.piece_from_selected_region(r.placement.px_per_cm));
     QCOMPARE(window.workspace(), Workspace::kPattern);
@@ -448,11 +448,11 @@ class StudioPatternTest : public QObject {
 
     // The scale by two clicks: the region's left and right ends, said to be
     // 40 cm apart, make a piece 40 cm wide, its height in proportion.
-    WorkView* view = window.work_view();
+    WorkView* view = window.mapping()->work_view();
     window.resize(1200, 800);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.work_view()->fit();
+    window.mapping()->work_view()->fit();
     QCoreApplication::processEvents();
     const QPointF a(bounds.x, bounds.y + bounds.height / 2);
     const QPointF b(bounds.x + bounds.width, bounds.y + bounds.height / 2);

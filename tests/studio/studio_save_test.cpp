@@ -35,12 +35,12 @@ class StudioSave : public ::testing::Test {
     o.offer_recovery = false;
     o.modal_errors = false;
     window_ = std::make_unique<MainWindow>(o);
-    QSignalSpy loaded(window_.get(), &MainWindow::loaded);
-    window_->new_document(photo_);
+    QSignalSpy loaded(window_->mapping(), &MappingWorkspace::loaded);
+    window_->mapping()->new_document(photo_);
     ASSERT_TRUE(loaded.wait(30000));
   }
   void TearDown() override {
-    window_->renderer().wait_idle();
+    window_->mapping()->renderer().wait_idle();
     window_.reset();
   }
   std::string status() const { return window_->statusBar()->currentMessage().toStdString(); }
@@ -64,22 +64,22 @@ bool decodes_to_size(const std::string& bytes, cv::Size size) {
 TEST_F(StudioSave, SaveTreatsEveryTargetAsItIs) {
   const test::SaveWriter writer{
       "studio Save", ".xml",
-      [&](const fs::path& p) { return window_->save_to(p) ? std::string() : status(); },
+      [&](const fs::path& p) { return window_->mapping()->save_to(p) ? std::string() : status(); },
       [](const std::string& b) { return b.find("</toile-mapping>") != std::string::npos; }};
   test::expect_every_target_handled(writer);
 }
 
 TEST_F(StudioSave, ExportTreatsEveryTargetAsItIs) {
-  const cv::Size size = window_->document().photo().size();
-  const test::SaveWriter writer{"studio Export", ".png",
-                                [&](const fs::path& p) {
-                                  QSignalSpy exported(window_.get(), &MainWindow::exported);
-                                  window_->export_to(p);
-                                  if (!exported.wait(60000)) return std::string("no answer");
-                                  return exported.front().front().toBool() ? std::string()
-                                                                           : status();
-                                },
-                                [&](const std::string& b) { return decodes_to_size(b, size); }};
+  const cv::Size size = window_->mapping()->document().photo().size();
+  const test::SaveWriter writer{
+      "studio Export", ".png",
+      [&](const fs::path& p) {
+        QSignalSpy exported(window_->mapping(), &MappingWorkspace::exported);
+        window_->mapping()->export_to(p);
+        if (!exported.wait(60000)) return std::string("no answer");
+        return exported.front().front().toBool() ? std::string() : status();
+      },
+      [&](const std::string& b) { return decodes_to_size(b, size); }};
   test::expect_every_target_handled(writer);
 }
 

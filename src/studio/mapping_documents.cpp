@@ -1,22 +1,17 @@
-// MainWindow's document commands (main_window.hpp): open, new from a photo,
-// save, export, recent files, the question about unsaved changes, autosave
-// and recovery; and what the bars and the snap tool do to the document. Long
-// work (reading a photo, a full render, GrabCut) runs off the GUI thread
-// through run_job.
+// The mapping workspace's document commands (mapping_workspace.hpp): open,
+// new from a photo, save, export, recent files, the question about unsaved
+// changes and crash recovery; and what the bars and the snap tool do to the
+// document. Long work (reading a photo, a full render, GrabCut) runs off the
+// GUI thread through run_job.
 
-#include "studio/main_window.hpp"
+#include "studio/mapping_workspace.hpp"
 
-#include <cstdio>
-
-#include <QCloseEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QMenu>
 #include <QMessageBox>
-#include <QProgressBar>
 #include <QSettings>
-#include <QStatusBar>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "studio/document_edits.hpp"
@@ -57,15 +52,14 @@ Loaded with_photo(Loaded l) {
 }  // namespace
 
 template <typename T, typename Work, typename Done>
-void MainWindow::run_job(const QString& what, Work work, Done done) {
+void MappingWorkspace::run_job(const QString& what, Work work, Done done) {
   ++jobs_;
-  progress_->setFormat(what);
-  progress_->show();
-  statusBar()->showMessage(what);
+  emit progress(what);
+  emit status(what, 0);
   auto* watcher = new QFutureWatcher<T>(this);
   connect(watcher, &QFutureWatcher<T>::finished, this, [this, watcher, done] {
     --jobs_;
-    if (jobs_ == 0) progress_->hide();
+    if (jobs_ == 0) emit progress({});
     done(watcher->result());
     watcher->deleteLater();
   });
@@ -74,12 +68,12 @@ void MainWindow::run_job(const QString& what, Work work, Done done) {
 
 // ---- documents ----------------------------------------------------------
 
-fs::path MainWindow::photo_file(const MappingDocument& doc, const fs::path& base_dir) {
+fs::path MappingWorkspace::photo_file(const MappingDocument& doc, const fs::path& base_dir) const {
   if (std::optional<fs::path> f = library_->resolve_photo(doc.photo_href)) return *f;
   return base_dir / doc.photo_href;
 }
 
-void MainWindow::open_document(const fs::path& file) {
+void MappingWorkspace::open_document(const fs::path& file) {
   Loaded l;
   try {
     l.doc = load_mapping_document(file);
@@ -88,30 +82,30 @@ void MainWindow::open_document(const fs::path& file) {
     l.base_dir = fs::absolute(file).parent_path();
     l.photo_file = photo_file(l.doc, l.base_dir);
   } catch (const std::exception& e) {
-    show_error(tr("Open"), QString::fromUtf8(e.what()));
+    emit error(tr("Open"), QString::fromUtf8(e.what()));
     return;
   }
   run_job<Loaded>(
       tr("Opening %1…").arg(q(file.filename())), [l] { return with_photo(l); },
       [this](const Loaded& r) {
         if (!r.error.isEmpty()) {
-          show_error(tr("Open"), r.error);
+          emit error(tr("Open"), r.error);
           return;
         }
         try {
           doc_.reset(r.doc, r.photo, r.file, r.base_dir);
         } catch (const std::exception& e) {
-          show_error(tr("Open"), QString::fromUtf8(e.what()));
+          emit error(tr("Open"), QString::fromUtf8(e.what()));
           return;
         }
         add_recent(r.file);
         loaded_once_ = true;
-        statusBar()->showMessage(tr("Opened %1").arg(q(r.file)), 4000);
+        emit status(tr("Opened %1").arg(q(r.file)), 4000);
         emit loaded();
       });
 }
 
-void MainWindow::new_document(const fs::path& photo, const std::string& href) {
+void MappingWorkspace::new_document(const fs::path& photo, const std::string& href) {
   suggested_file_.clear();
   Loaded l;
   l.photo_file = fs::absolute(photo);
@@ -120,20 +114,20 @@ void MainWindow::new_document(const fs::path& photo, const std::string& href) {
       tr("Loading %1…").arg(q(photo.filename())), [l] { return with_photo(l); },
       [this](const Loaded& r) {
         if (!r.error.isEmpty()) {
-          show_error(tr("New document"), r.error);
+          emit error(tr("New document"), r.error);
           return;
         }
         doc_.reset(r.doc, r.photo, {}, {});
         loaded_once_ = true;
         view_->set_tool(Tool::kRegion);
-        statusBar()->showMessage(
-            tr("Outline a garment: click its outline point by point, "
-               "or drag a rectangle around it with the snap tool (G)"));
+        emit status(tr("Outline a garment: click its outline point by point, "
+                       "or drag a rectangle around it with the snap tool (G)"),
+                    0);
         emit loaded();
       });
 }
 
-void MainWindow::open_photo(const PhotoAsset& photo) {
+void MappingWorkspace::open_photo(const PhotoAsset& photo) {
   if (!confirm_discard()) return;
   const fs::path doc = library_->document_for(photo);
   if (fs::exists(doc)) {
@@ -145,20 +139,28 @@ void MainWindow::open_photo(const PhotoAsset& photo) {
   }
 }
 
-bool MainWindow::save_to(const fs::path& file) {
+void MappingWorkspace::save() {
+  if (!doc_.file().empty()) {
+    save_to(doc_.file());
+  } else if (const std::optional<fs::path> f = ask_save_path()) {
+    save_to(*f);
+  }
+}
+
+bool MappingWorkspace::save_to(const fs::path& file) {
   try {
     doc_.save(file);
   } catch (const std::exception& e) {
-    show_error(tr("Save"), QString::fromUtf8(e.what()));
+    emit error(tr("Save"), QString::fromUtf8(e.what()));
     return false;
   }
-  recovery_.clear();
+  autosave_.clear();
   add_recent(file);
-  statusBar()->showMessage(tr("Saved %1").arg(q(file)), 4000);
+  emit status(tr("Saved %1").arg(q(file)), 4000);
   return true;
 }
 
-void MainWindow::export_to(const fs::path& file) {
+void MappingWorkspace::export_to(const fs::path& file) {
   const MappingDocument doc = doc_.doc();
   const FabricSet fabrics = doc_.fabrics();
   const cv::Mat photo = doc_.photo();
@@ -174,17 +176,17 @@ void MainWindow::export_to(const fs::path& file) {
         }
         return QString();
       },
-      [this, file](const QString& error) {
-        if (!error.isEmpty()) {
-          show_error(tr("Export"), error);
+      [this, file](const QString& failure) {
+        if (!failure.isEmpty()) {
+          emit error(tr("Export"), failure);
         } else {
-          statusBar()->showMessage(tr("Exported %1").arg(q(file)), 5000);
+          emit status(tr("Exported %1").arg(q(file)), 5000);
         }
-        emit exported(error.isEmpty());
+        emit exported(failure.isEmpty());
       });
 }
 
-void MainWindow::add_recent(const fs::path& file) {
+void MappingWorkspace::add_recent(const fs::path& file) {
   QSettings settings;
   QStringList recent = settings.value("recent").toStringList();
   const QString f = q(fs::absolute(file));
@@ -195,21 +197,21 @@ void MainWindow::add_recent(const fs::path& file) {
   rebuild_recent_menu();
 }
 
-void MainWindow::rebuild_recent_menu() {
-  recent_menu_->clear();
+void MappingWorkspace::rebuild_recent_menu() {
+  actions_.recent->clear();
   const QStringList recent = QSettings().value("recent").toStringList();
   for (const QString& f : recent) {
-    recent_menu_
+    actions_.recent
         ->addAction(QFileInfo(f).fileName(), this,
                     [this, f] {
                       if (confirm_discard()) open_document(f.toStdString());
                     })
         ->setToolTip(f);
   }
-  recent_menu_->setEnabled(!recent.isEmpty());
+  actions_.recent->setEnabled(!recent.isEmpty());
 }
 
-std::optional<fs::path> MainWindow::ask_save_path() {
+std::optional<fs::path> MappingWorkspace::ask_save_path() {
   const fs::path start = doc_.file().empty() ? suggested_file_ : doc_.file();
   QString f = QFileDialog::getSaveFileName(this, tr("Save mapping document"), q(start),
                                            tr("Mapping documents (*.xml)"));
@@ -218,7 +220,7 @@ std::optional<fs::path> MainWindow::ask_save_path() {
   return f.toStdString();
 }
 
-bool MainWindow::confirm_discard() {
+bool MappingWorkspace::confirm_discard() {
   if (!doc_.modified()) return true;
   const auto answer = QMessageBox::question(
       this, tr("Unsaved changes"),
@@ -234,59 +236,33 @@ bool MainWindow::confirm_discard() {
   return true;
 }
 
-void MainWindow::closeEvent(QCloseEvent* event) {
-  if (!confirm_discard()) {
-    event->ignore();
-    return;
-  }
+void MappingWorkspace::close_cleanly() {
   render_.wait_idle();
-  recovery_.clear();
-  event->accept();
+  autosave_.clear();
 }
 
-void MainWindow::autosave() {
-  if (!doc_.modified()) return;
-  try {
-    recovery_.write(doc_.doc(), doc_.file());
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromUtf8(e.what())), 10000);
-  }
-}
-
-void MainWindow::offer_recovery() {
-  const std::vector<RecoveredDocument> found = recovery_.left_by_crashes();
-  if (found.empty()) return;
-  const RecoveredDocument& r = found.front();
-  const QString name = r.original.empty() ? tr("an untitled document") : q(r.original.filename());
-  const auto answer = QMessageBox::question(
-      this, tr("Recover unsaved changes"),
-      tr("Toile Studio did not close normally. Changes to %1 from %2 were saved for recovery.\n\n"
-         "Recover them?")
-          .arg(name, r.saved.toLocalTime().toString(Qt::TextDate)),
-      QMessageBox::Yes | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Yes);
-  if (answer == QMessageBox::Cancel) return;
-  if (answer == QMessageBox::Yes) {
+void MappingWorkspace::offer_recovery() {
+  autosave_.offer(this, [this](const RecoveredDocument& r) {
     try {
       const cv::Mat photo = load_image(photo_file(r.doc, {}));
       doc_.reset(r.doc, photo, r.original, {});
-      doc_.mark_modified();
-      loaded_once_ = true;
-      emit loaded();
     } catch (const std::exception& e) {
-      show_error(tr("Recover"), QString::fromUtf8(e.what()));
-      return;
+      emit error(tr("Recover"), QString::fromUtf8(e.what()));
+      return false;
     }
-  }
-  for (const RecoveredDocument& old : found) RecoveryStore::discard(old);
-  if (answer == QMessageBox::Yes) autosave();  // keep it recoverable under this process
+    doc_.mark_modified();
+    loaded_once_ = true;
+    emit loaded();
+    return true;
+  });
 }
 
 // ---- bars and snapping -----------------------------------------------------
 
-void MainWindow::pick_fabric(const FabricAsset& fabric) {
+void MappingWorkspace::pick_fabric(const FabricAsset& fabric) {
   if (!doc_.selected_region()) {
-    statusBar()->showMessage(
-        tr("Select a region to map %1 into").arg(QString::fromStdString(fabric.name)), 5000);
+    emit status(tr("Select a region to map %1 into").arg(QString::fromStdString(fabric.name)),
+                5000);
     return;
   }
   MappingDocument after = doc_.doc();
@@ -297,20 +273,20 @@ void MainWindow::pick_fabric(const FabricAsset& fabric) {
   try {
     doc_.edit(after, tr("Fabric %1").arg(QString::fromStdString(fabric.name)));
   } catch (const std::exception& e) {
-    show_error(tr("Fabric"), QString::fromUtf8(e.what()));
+    emit error(tr("Fabric"), QString::fromUtf8(e.what()));
   }
 }
 
-void MainWindow::pick_color(const QColor& color) {
+void MappingWorkspace::pick_color(const QColor& color) {
   doc_.edit_selected(tr("Colour %1").arg(color.name()), [&](RegionSpec& r) {
     r.color = cv::Vec3b(static_cast<uchar>(color.blue()), static_cast<uchar>(color.green()),
                         static_cast<uchar>(color.red()));
     r.fabric_id.clear();
   });
-  if (!doc_.selected_region()) statusBar()->showMessage(tr("Select a region to colour"), 5000);
+  if (!doc_.selected_region()) emit status(tr("Select a region to colour"), 5000);
 }
 
-void MainWindow::snap_rect(const QRectF& rect) {
+void MappingWorkspace::snap_rect(const QRectF& rect) {
   const cv::Mat photo = doc_.photo();
   const cv::Rect2f r(static_cast<float>(rect.x()), static_cast<float>(rect.y()),
                      static_cast<float>(rect.width()), static_cast<float>(rect.height()));
@@ -318,7 +294,7 @@ void MainWindow::snap_rect(const QRectF& rect) {
       tr("Snapping to the garment…"), [photo, r] { return snap_rect_to_garment(photo, r); },
       [this](const Polygon& outline) {
         if (outline.size() < 3) {
-          statusBar()->showMessage(tr("No garment found in the rectangle"), 6000);
+          emit status(tr("No garment found in the rectangle"), 6000);
           emit snapped(false);
           return;
         }
@@ -332,11 +308,10 @@ void MainWindow::snap_rect(const QRectF& rect) {
       });
 }
 
-void MainWindow::snap_selected() {
+void MappingWorkspace::snap_selected() {
   const RegionSpec* r = doc_.selected_region();
   if (!r) {
-    statusBar()->showMessage(
-        tr("Select a region to snap, or drag a rectangle with the snap tool (G)"), 6000);
+    emit status(tr("Select a region to snap, or drag a rectangle with the snap tool (G)"), 6000);
     return;
   }
   const cv::Mat photo = doc_.photo();
@@ -347,7 +322,7 @@ void MainWindow::snap_selected() {
       [photo, rough] { return snap_outline_to_garment(photo, rough); },
       [this, index](const Polygon& outline) {
         if (outline.size() < 3 || index >= static_cast<int>(doc_.doc().regions.size())) {
-          statusBar()->showMessage(tr("No garment found in the region"), 6000);
+          emit status(tr("No garment found in the region"), 6000);
           emit snapped(false);
           return;
         }
