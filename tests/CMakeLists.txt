@@ -24,7 +24,27 @@ function(toile_module_test name)
     TOILE_SHARED_DATA="${TOILE_SHARED_DATA}"
     TOILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TOILE_CLI="$<TARGET_FILE:toile>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${arg_LABELS}")
+  if(TOILE_SANITIZE)
+    toile_sharded_test(${name} "${arg_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${arg_LABELS}")
+  endif()
+endfunction()
+
+# toile_sharded_test(NAME LABELS): under the sanitizers a test program runs
+# whole, as two CTest tests that each run half of its tests (GoogleTest's
+# shards), so that its tests share what they build once (the default avatar,
+# a body and its collider: seconds apiece under ASan) instead of each test
+# building it again in a process of its own; --gtest_brief prints the
+# failures only. (The dev build registers every test on its own.)
+set(TOILE_SANITIZER_SHARDS 2)
+function(toile_sharded_test name labels)
+  math(EXPR last "${TOILE_SANITIZER_SHARDS} - 1")
+  foreach(shard RANGE ${last})
+    add_test(NAME ${name}.shard${shard} COMMAND ${name} --gtest_brief=1)
+    set_tests_properties(${name}.shard${shard} PROPERTIES LABELS "${labels}" TIMEOUT 1200
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=${TOILE_SANITIZER_SHARDS};GTEST_SHARD_INDEX=${shard}")
+  endforeach()
 endfunction()
 
 toile_module_test(image_tests LIBRARIES toile_image

@@ -40,6 +40,9 @@ add_library(toile_studio_lib STATIC
   work_view_drawing.cpp
 )
 set_target_properties(toile_studio_lib PROPERTIES AUTOMOC ON)
+# Alone in its unit-build batch: Qt's `emit` macro breaks oneTBB's headers
+# included after Qt's.
+set_source_files_properties(low_priority.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 toile_include_root(studio_root studio studio ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(toile_studio_lib PUBLIC ${studio_root})
 target_link_libraries(toile_studio_lib

@@ -26,10 +26,6 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-const DrapeBody& avatar() {
-  return test::default_avatar();
-}
-
 // A file's own frame: its positions are scale · (rotation · p + offset) for
 // an avatar point p (m, y up, facing +z).
 struct FileFrame {
@@ -91,14 +87,15 @@ class FileFrames : public ::testing::TestWithParam<FileFrame> {};
 TEST_P(FileFrames, LoadToTheSameBodyAndLandmarks) {
   const FileFrame& f = GetParam();
   const test::TempDir dir;
-  const DrapeBody body = load_body(write_in_frame(dir, f, avatar().mesh));
+  const DrapeBody body = load_body(write_in_frame(dir, f, test::default_avatar().mesh));
   // Stood up and turned back exactly; only the place differs.
-  const V shift = mesh_bounds(body.mesh).min() - mesh_bounds(avatar().mesh).min();
-  EXPECT_NEAR((mesh_bounds(body.mesh).sizes() - mesh_bounds(avatar().mesh).sizes()).norm(), 0.0,
-              1e-5);
-  for (const auto& [name, p] : avatar().landmarks.points)
+  const V shift = mesh_bounds(body.mesh).min() - mesh_bounds(test::default_avatar().mesh).min();
+  EXPECT_NEAR(
+      (mesh_bounds(body.mesh).sizes() - mesh_bounds(test::default_avatar().mesh).sizes()).norm(),
+      0.0, 1e-5);
+  for (const auto& [name, p] : test::default_avatar().landmarks.points)
     EXPECT_LT((body.landmarks.at(name) - shift - p).norm(), 1e-3) << name;
-  for (const auto& [name, g] : avatar().landmarks.girths_cm)
+  for (const auto& [name, g] : test::default_avatar().landmarks.girths_cm)
     EXPECT_NEAR(body.landmarks.girths_cm.at(name), g, 0.05) << name;
   // Back in the file's axes (metres): the file's rotation of the avatar.
   EXPECT_LT((body.to_file_axes - f.rotation).norm(), 1e-9);
@@ -110,15 +107,16 @@ INSTANTIATE_TEST_SUITE_P(Frames, FileFrames, ::testing::ValuesIn(file_frames()),
 TEST(LandmarkFile, PointsAreInTheBodyFilesAxes) {
   const FileFrame f = file_frames()[0];  // z up, centimetres
   const test::TempDir dir;
-  const std::filesystem::path obj = write_in_frame(dir, f, avatar().mesh);
+  const std::filesystem::path obj = write_in_frame(dir, f, test::default_avatar().mesh);
   // The waist given 4 cm higher than found, in the file's axes and metres.
-  const V waist = avatar().landmarks.at("waist") + V(0, 0.04, 0);
+  const V waist = test::default_avatar().landmarks.at("waist") + V(0, 0.04, 0);
   write_landmarks(dir / "given.json", {{"waist", f.rotation * waist + f.offset}});
   const DrapeBody body = load_body(obj, {}, dir / "given.json");
-  const V shift = mesh_bounds(body.mesh).min() - mesh_bounds(avatar().mesh).min();
+  const V shift = mesh_bounds(body.mesh).min() - mesh_bounds(test::default_avatar().mesh).min();
   EXPECT_LT((body.landmarks.at("waist") - shift - waist).norm(), 1e-6);
   // Measured where it was given: the body is fuller 4 cm above its waist.
-  EXPECT_GT(body.landmarks.girths_cm.at("waist"), avatar().landmarks.girths_cm.at("waist") + 0.5);
+  EXPECT_GT(body.landmarks.girths_cm.at("waist"),
+            test::default_avatar().landmarks.girths_cm.at("waist") + 0.5);
   EXPECT_NEAR(body.landmarks.at("waist_front").y() - shift.y(), waist.y(), 1e-6);
 }
 
@@ -174,7 +172,8 @@ TriangleMesh dress_form(const TriangleMesh& body, double cut_x) {
 TEST(LandmarkFile, GivesWhatTheFindersCannotFindOnADressForm) {
   const test::TempDir dir;
   const FileFrame as_is{"form", 1, Eigen::Matrix3d::Identity(), V::Zero()};
-  const TriangleMesh form = dress_form(avatar().mesh, avatar().landmarks.at("shoulder_left").x());
+  const TriangleMesh form = dress_form(test::default_avatar().mesh,
+                                       test::default_avatar().landmarks.at("shoulder_left").x());
   const std::filesystem::path obj = write_in_frame(dir, as_is, form);
   try {
     load_body(obj);
@@ -188,12 +187,13 @@ TEST(LandmarkFile, GivesWhatTheFindersCannotFindOnADressForm) {
   std::map<std::string, V> given;
   for (const std::string name : {"armpit", "elbow", "wrist"})
     for (const std::string side : {"_left", "_right"})
-      given[name + side] = avatar().landmarks.at(name + side);
+      given[name + side] = test::default_avatar().landmarks.at(name + side);
   write_landmarks(dir / "form.json", given);
   const DrapeBody body = load_body(obj, {}, dir / "form.json");
   for (const std::string name : {"bust", "waist", "hips", "neck"})
-    EXPECT_NEAR(body.landmarks.girths_cm.at(name), avatar().landmarks.girths_cm.at(name),
-                0.005 * avatar().landmarks.girths_cm.at(name))
+    EXPECT_NEAR(body.landmarks.girths_cm.at(name),
+                test::default_avatar().landmarks.girths_cm.at(name),
+                0.005 * test::default_avatar().landmarks.girths_cm.at(name))
         << name;
   // Enough to draft a sample garment; the sleeves' upper arm is graded.
   ASSERT_FALSE(body.landmarks.girths_cm.contains("upper_arm"));

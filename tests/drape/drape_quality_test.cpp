@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <string>
 
+#include "drape/default_avatar.hpp"
 #include "toile/drape/body.hpp"
 #include "toile/drape/drape_quality.hpp"
 #include "toile/pattern/sample_garments.hpp"
@@ -58,15 +59,10 @@ ClothModel sewn_tube(const Garment& g) {
   return merge_sewn_pieces(model).model;
 }
 
-const DrapeBody& avatar() {
-  static const DrapeBody body = avatar_body("women-38");
-  return body;
-}
-
 // A body far below the tube, so nothing of it is under the floor, and no
 // limbs: the tube's pieces are torso pieces.
 DrapeQuality measure(const Garment& g, const ClothModel& cloth) {
-  DrapeBody body = avatar();
+  DrapeBody body = test::default_avatar();
   for (Eigen::Vector3d& p : body.mesh.positions) p.y() -= 3.0;
   for (auto& [name, p] : body.landmarks.points) p.y() -= 3.0;
   return measure_drape_quality(g, cloth, 2.0, body,
@@ -193,7 +189,8 @@ TEST(DrapeQuality, CollapsedTrianglesAndParticlesBelowTheFloorFail) {
   // under the feet is under the floor.
   ClothModel low = sewn_tube(g);
   low.positions[0].y() = -0.05;
-  q = measure_drape_quality(g, low, 2.0, avatar(), std::vector<BodyPart>(2, BodyPart::kTorso));
+  q = measure_drape_quality(g, low, 2.0, test::default_avatar(),
+                            std::vector<BodyPart>(2, BodyPart::kTorso));
   EXPECT_EQ(q.particles_below_floor, 1);
   EXPECT_TRUE(says(judge_drape(good_run(), q), "below the floor"));
 }
@@ -204,7 +201,7 @@ TEST(DrapeQuality, ASleeveMustGoRoundItsArm) {
   Garment g;
   g.name = "sleeve";
   g.pieces = {rectangle("left_sleeve", 40, 30, PieceSide::kFront)};
-  const BodySkeleton skeleton = body_skeleton(avatar().landmarks);
+  const BodySkeleton skeleton = body_skeleton(test::default_avatar().landmarks);
   const BodyChain& arm = skeleton.chain(BodyPart::kLeftArm);
   const Eigen::Vector3d axis = (arm.joints[1] - arm.joints[0]).normalized();
   const Eigen::Vector3d up =
@@ -221,11 +218,11 @@ TEST(DrapeQuality, ASleeveMustGoRoundItsArm) {
   };
   const std::vector<BodyPart> parts = {BodyPart::kLeftArm};
   const DrapeQuality round =
-      measure_drape_quality(g, garment_cloth(g, 2.0, wrapped), 2.0, avatar(), parts);
+      measure_drape_quality(g, garment_cloth(g, 2.0, wrapped), 2.0, test::default_avatar(), parts);
   ASSERT_EQ(round.limbs.size(), 1u);
   EXPECT_GE(round.limbs[0].coverage, 0.9);
   const DrapeQuality off =
-      measure_drape_quality(g, garment_cloth(g, 2.0, beside), 2.0, avatar(), parts);
+      measure_drape_quality(g, garment_cloth(g, 2.0, beside), 2.0, test::default_avatar(), parts);
   ASSERT_EQ(off.limbs.size(), 1u);
   EXPECT_LT(off.limbs[0].coverage, 0.5);
   const DrapeVerdict v = judge_drape(good_run(), off);
@@ -264,8 +261,9 @@ TEST(DrapeQuality, PatternOpeningsAreTheGarmentsOpenings) {
   for (const auto& c : cases) {
     const Garment g = make_sample_garment(c.garment);
     ClothModel model = garment_cloth(g, 2.0, cylinder_placement);
-    const DrapeQuality q = measure_drape_quality(
-        g, model, 2.0, avatar(), std::vector<BodyPart>(g.pieces.size(), BodyPart::kTorso));
+    const DrapeQuality q =
+        measure_drape_quality(g, model, 2.0, test::default_avatar(),
+                              std::vector<BodyPart>(g.pieces.size(), BodyPart::kTorso));
     EXPECT_EQ(q.pattern_openings, c.openings) << c.garment;
     // Unsewn, every piece is a loop of its own.
     EXPECT_EQ(q.boundary_loops, static_cast<int>(g.pieces.size())) << c.garment;

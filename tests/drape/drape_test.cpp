@@ -28,12 +28,8 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-const DrapeBody& avatar() {
-  return test::default_avatar();
-}
-
 const BodyCollider& avatar_collider() {
-  static const BodyCollider collider(avatar().mesh);
+  static const BodyCollider collider(test::default_avatar().mesh);
   return collider;
 }
 
@@ -83,7 +79,7 @@ TEST(BodyPlacement, SamplesStartOutsideTheAvatar) {
   const BodyCollider& collider = avatar_collider();
   for (const std::string& name : sample_garment_names()) {
     const Garment g = make_sample_garment(name);
-    const BodyPlacement placement = place_on_body(g, avatar(), avatar_collider());
+    const BodyPlacement placement = place_on_body(g, test::default_avatar(), avatar_collider());
     EXPECT_FALSE(placement.uses_pattern_placement);
     const ClothModel cloth = garment_cloth(g, 2.0, placement.place);
     std::vector<V> sum(g.pieces.size(), V::Zero());
@@ -103,7 +99,7 @@ TEST(BodyPlacement, SamplesStartOutsideTheAvatar) {
         const double side = landmark.ends_with("left") ? 1.0 : -1.0;
         EXPECT_GT(side * mean.x(), 0.15) << name << " " << piece.name;
       } else {
-        const double z_centre = avatar().landmarks.at(landmark).z();
+        const double z_centre = test::default_avatar().landmarks.at(landmark).z();
         EXPECT_EQ(mean.z() > z_centre, piece.side == PieceSide::kFront)
             << name << " " << piece.name;
       }
@@ -113,11 +109,11 @@ TEST(BodyPlacement, SamplesStartOutsideTheAvatar) {
 
 TEST(BodyPlacement, ConstraintPointsStartAtTheirLandmarksHeight) {
   const Garment g = make_sample_garment("straight_skirt");
-  const BodyPlacement placement = place_on_body(g, avatar(), avatar_collider());
+  const BodyPlacement placement = place_on_body(g, test::default_avatar(), avatar_collider());
   for (const ConstraintPoint& c : g.constraints) {
     const Piece& piece = *g.find_piece(c.piece);
     const V p = placement.place(piece, c.point_cm);
-    EXPECT_NEAR(p.y(), avatar().landmarks.at(c.landmark).y(), 0.03) << c.landmark;
+    EXPECT_NEAR(p.y(), test::default_avatar().landmarks.at(c.landmark).y(), 0.03) << c.landmark;
   }
 }
 
@@ -127,7 +123,7 @@ TEST(BodyPlacement, RefusesPiecesItCannotPlace) {
   tee.pieces[2].arrangement.reset();
   tee.pieces[2].name = "sleeve";
   try {
-    place_on_body(tee, avatar(), avatar_collider());
+    place_on_body(tee, test::default_avatar(), avatar_collider());
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("neither left nor right"), std::string::npos);
@@ -135,7 +131,7 @@ TEST(BodyPlacement, RefusesPiecesItCannotPlace) {
   Garment g = make_sample_garment("straight_skirt");
   g.pieces[0].arrangement->landmark = "tail";
   try {
-    place_on_body(g, avatar(), avatar_collider());
+    place_on_body(g, test::default_avatar(), avatar_collider());
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("tail"), std::string::npos);
@@ -146,20 +142,21 @@ TEST(BodyPlacement, KeepsThePatternsOwnPlacementOnlyWhenItLandsOnTheBody) {
   Garment g = make_sample_garment("straight_skirt");
   // Both pieces hung flat, 40 cm apart, at the hips' height in front of
   // and behind the body, as a GarmentCode pattern would place them.
-  const double hips_cm = 100 * avatar().landmarks.at("hips").y();
+  const double hips_cm = 100 * test::default_avatar().landmarks.at("hips").y();
   g.pieces[0].translation_cm = Vec3(-25, hips_cm - 40, 20);
   g.pieces[1].translation_cm = Vec3(25, hips_cm - 40, -20);
   g.pieces[1].rotation_deg = Vec3(0, 180, 0);
-  const BodyPlacement kept = place_on_body(g, avatar(), avatar_collider());
+  const BodyPlacement kept = place_on_body(g, test::default_avatar(), avatar_collider());
   EXPECT_TRUE(kept.uses_pattern_placement);
   const V back_corner = kept.place(g.pieces[1], Vec2(10, 0));
   EXPECT_NEAR((back_corner - V(0.15, 0.01 * (hips_cm - 40), -0.2)).norm(), 0.0, 1e-12);
   PlacementSettings settings;
   settings.mode = PlacementMode::kAuto;
-  EXPECT_FALSE(place_on_body(g, avatar(), avatar_collider(), settings).uses_pattern_placement);
+  EXPECT_FALSE(
+      place_on_body(g, test::default_avatar(), avatar_collider(), settings).uses_pattern_placement);
   g.pieces[0].translation_cm = Vec3(500, 0, 0);  // 5 m away: another frame
   g.pieces[1].translation_cm = Vec3(500, 0, 0);
-  const BodyPlacement moved = place_on_body(g, avatar(), avatar_collider());
+  const BodyPlacement moved = place_on_body(g, test::default_avatar(), avatar_collider());
   EXPECT_FALSE(moved.uses_pattern_placement);
   EXPECT_FALSE(moved.notes.empty());
 }
@@ -176,7 +173,7 @@ TEST(Drape, RefusesSeamsThatDoNotMatch) {
   g.pieces.push_back(patch);
   g.seams[0].b = {"patch", {0, 1}};
   try {
-    drape(g, avatar(), {});
+    drape(g, test::default_avatar(), {});
     ADD_FAILURE() << "draped";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(g.seams[0].name), std::string::npos) << e.what();
@@ -190,7 +187,8 @@ TEST(Drape, StraightSkirtSewsAndRestsOnTheAvatar) {
   TOILE_SKIP_UNDER_SANITIZERS("a whole drape");
   DrapeSettings settings;
   settings.grid_cm = 3.0;
-  const DrapeResult r = drape(make_sample_garment("straight_skirt"), avatar(), settings);
+  const DrapeResult r =
+      drape(make_sample_garment("straight_skirt"), test::default_avatar(), settings);
   EXPECT_TRUE(r.report.sewn);
   EXPECT_LT(r.report.seam_gap_max_mm, 1.0);
   EXPECT_EQ(r.report.penetrating_particles, 0);
@@ -204,8 +202,8 @@ TEST(Drape, StraightSkirtSewsAndRestsOnTheAvatar) {
     top = std::max(top, p.y());
     bottom = std::min(bottom, p.y());
   }
-  EXPECT_NEAR(top, avatar().landmarks.at("waist").y(), 0.05);
-  EXPECT_LT(bottom, avatar().landmarks.at("hips").y() - 0.3);
+  EXPECT_NEAR(top, test::default_avatar().landmarks.at("waist").y(), 0.05);
+  EXPECT_LT(bottom, test::default_avatar().landmarks.at("hips").y() - 0.3);
 }
 
 // A body file in centimetres with z up: simulated y up in metres, written
@@ -214,7 +212,8 @@ TEST(Drape, StraightSkirtSewsAndRestsOnTheAvatar) {
 // A live view gets the cloth after every step (the pieces while sewing,
 // the merged cloth while settling), and Stop ends the run at once.
 TEST(Drape, ShowsTheClothAsItGoesAndStopsWhenAsked) {
-  const Garment skirt = make_sample_garment("straight_skirt", body_measurements(avatar()));
+  const Garment skirt =
+      make_sample_garment("straight_skirt", body_measurements(test::default_avatar()));
   DrapeSettings settings;
   settings.grid_cm = 4.0;
   int calls = 0, settling_calls = 0;
@@ -233,7 +232,7 @@ TEST(Drape, ShowsTheClothAsItGoesAndStopsWhenAsked) {
     }
   };
   settings.cancelled = [&] { return settling_calls >= 3; };
-  const DrapeResult r = drape(skirt, avatar(), settings);
+  const DrapeResult r = drape(skirt, test::default_avatar(), settings);
   EXPECT_TRUE(r.report.cancelled);
   EXPECT_FALSE(r.report.at_rest);
   EXPECT_EQ(r.report.settle_steps, 3);
@@ -244,12 +243,13 @@ TEST(Drape, ShowsTheClothAsItGoesAndStopsWhenAsked) {
 
 TEST(DrapeOutput, ObjIsInTheBodyFilesOwnAxes) {
   const test::TempDir dir;
-  NamedMesh z_up{"body", avatar().mesh, {0.5, 0.5, 0.5, 1.0}, false};
+  NamedMesh z_up{"body", test::default_avatar().mesh, {0.5, 0.5, 0.5, 1.0}, false};
   for (V& p : z_up.mesh.positions) p = 100.0 * V(p.x(), -p.z(), p.y());  // y up → z up, cm
   z_up.mesh.normals.clear();
   write_obj(dir.path() / "z_up.obj", std::span<const NamedMesh>(&z_up, 1));
   const DrapeBody body = load_body(dir.path() / "z_up.obj");
-  EXPECT_NEAR(mesh_bounds(body.mesh).sizes().y(), mesh_bounds(avatar().mesh).sizes().y(), 1e-6);
+  EXPECT_NEAR(mesh_bounds(body.mesh).sizes().y(),
+              mesh_bounds(test::default_avatar().mesh).sizes().y(), 1e-6);
 
   ClothModel cloth;  // one triangle is enough to write a garment
   cloth.positions = {V(0, 1, 0.3), V(0.1, 1, 0.3), V(0, 1.1, 0.3)};

@@ -9,12 +9,8 @@ namespace toile {
 namespace {
 
 using testing::box;
+using testing::has_warning;
 using V = Eigen::Vector3d;
-
-bool has_warning(const std::vector<std::string>& warnings, const std::string& text) {
-  return std::any_of(warnings.begin(), warnings.end(),
-                     [&](const std::string& w) { return w.find(text) != std::string::npos; });
-}
 
 TEST(CheckMesh, BoxIsClosedConsistentOnePieceWithItsVolume) {
   const MeshCheck c = check_mesh(box(V(2, 3, 4)));

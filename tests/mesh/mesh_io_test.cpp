@@ -23,13 +23,9 @@ namespace {
 using test::TempDir;
 using testing::box;
 using testing::grid;
+using testing::has_warning;
 using testing::write_text;
 using V = Eigen::Vector3d;
-
-bool has_warning(const std::vector<std::string>& warnings, const std::string& text) {
-  return std::any_of(warnings.begin(), warnings.end(),
-                     [&](const std::string& w) { return w.find(text) != std::string::npos; });
-}
 
 std::string joined(const std::vector<std::string>& warnings) {
   std::string s;

@@ -3,14 +3,22 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "test_util.hpp"
 #include "toile/mesh/triangle_mesh.hpp"
 
 namespace toile::testing {
+
+/// Whether one of `warnings` mentions `text`.
+inline bool has_warning(const std::vector<std::string>& warnings, const std::string& text) {
+  return std::any_of(warnings.begin(), warnings.end(),
+                     [&](const std::string& w) { return w.find(text) != std::string::npos; });
+}
 
 /// The box [0, size.x] × [0, size.y] × [0, size.z]: 8 vertices (vertex i
 /// has x = bit 0, y = bit 1, z = bit 2 of i), 12 triangles oriented outward

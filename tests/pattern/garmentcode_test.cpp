@@ -26,7 +26,7 @@ const Piece& piece_named(const Garment& g, const std::string& name) {
   return *p;
 }
 
-std::string error_of(std::string_view text) {
+std::string garmentcode_error(std::string_view text) {
   return test::error_message([&] { import_garmentcode(text, "gc.json"); });
 }
 
@@ -211,53 +211,54 @@ TEST(GarmentCode, ErrorsNameTheJsonPointerAndWhatWasExpected) {
   };
   const std::string square = R"([{"endpoints": [0,1]}, {"endpoints": [1,2]},
                                  {"endpoints": [2,3]}, {"endpoints": [3,0]}])";
-  std::string e = error_of(with_panel(R"([{"endpoints": [0,1]}, {"endpoints": [1,2]},
+  std::string e = garmentcode_error(with_panel(R"([{"endpoints": [0,1]}, {"endpoints": [1,2]},
                                           {"endpoints": [3,2]}, {"endpoints": [2,0]}])"));
   EXPECT_NE(e.find("gc.json: at /pattern/panels/front/edges/2/endpoints/0: the edge starts at "
                    "vertex 3 but the edge before it ends at vertex 2"),
             std::string::npos)
       << e;
-  e = error_of(with_panel(R"([{"endpoints": [0,1]}, {"endpoints": [1,7]}])"));
+  e = garmentcode_error(with_panel(R"([{"endpoints": [0,1]}, {"endpoints": [1,7]}])"));
   EXPECT_NE(e.find("at /pattern/panels/front/edges/1/endpoints/1: expected the index of one of "
                    "the 4 vertices"),
             std::string::npos)
       << e;
-  e = error_of(with_panel(R"([{"endpoints": [0,1], "curvature": {"type": "spline", "params": []}},
+  e = garmentcode_error(
+      with_panel(R"([{"endpoints": [0,1], "curvature": {"type": "spline", "params": []}},
                               {"endpoints": [1,2]}, {"endpoints": [2,3]}, {"endpoints": [3,0]}])"));
   EXPECT_NE(e.find("at /pattern/panels/front/edges/0/curvature/type: expected \"quadratic\", "
                    "\"cubic\" or \"circle\", got the string \"spline\""),
             std::string::npos)
       << e;
-  e = error_of(
+  e = garmentcode_error(
       with_panel(square, R"([[{"panel": "front", "edge": 0}, {"panel": "sleeve", "edge": 1}]])"));
   EXPECT_NE(e.find("at /pattern/stitches/0/1/panel: no panel is named \"sleeve\""),
             std::string::npos)
       << e;
-  e = error_of(
+  e = garmentcode_error(
       with_panel(square, R"([[{"panel": "front", "edge": 0}, {"panel": "front", "edge": 4}]])"));
   EXPECT_NE(e.find("at /pattern/stitches/0/1/edge: expected the index of one of the 4 edges of "
                    "panel 'front'"),
             std::string::npos)
       << e;
-  e = error_of(with_panel(square, R"([[{"panel": "front", "edge": 0}]])"));
+  e = garmentcode_error(with_panel(square, R"([[{"panel": "front", "edge": 0}]])"));
   EXPECT_NE(e.find("at /pattern/stitches/0: expected a stitch of exactly two edges (got 1)"),
             std::string::npos)
       << e;
-  e = error_of(R"({"pattern": {"stitches": []}})");
+  e = garmentcode_error(R"({"pattern": {"stitches": []}})");
   EXPECT_NE(e.find("at /pattern/panels: missing; expected the panels"), std::string::npos) << e;
-  e = error_of(
+  e = garmentcode_error(
       R"({"pattern": {"panels": {"a/b": {"vertices": [[0, "x"], [1, 1]], "edges": []}}}})");
   EXPECT_NE(e.find("at /pattern/panels/a~1b/vertices/0/1: expected a number, got the string \"x\""),
             std::string::npos)
       << e;
-  e = error_of(R"({"pattern": {"panels": {}}, "properties": {"units_in_meter": 0}})");
+  e = garmentcode_error(R"({"pattern": {"panels": {}}, "properties": {"units_in_meter": 0}})");
   EXPECT_NE(e.find("at /properties/units_in_meter: expected a positive number"), std::string::npos)
       << e;
   // A syntax error: the missing value after "panels": is at byte 24.
-  e = error_of(R"({"pattern": {"panels": }})");
+  e = garmentcode_error(R"({"pattern": {"panels": }})");
   EXPECT_NE(e.find("gc.json: byte 24: malformed JSON"), std::string::npos) << e;
   // A number beyond a double's range, found at byte 53 (Python: text.find + 1).
-  e = error_of(R"({"pattern": {"panels": {"p": {"vertices": [[0, 0], [1e400, 0]]}}}})");
+  e = garmentcode_error(R"({"pattern": {"panels": {"p": {"vertices": [[0, 0], [1e400, 0]]}}}})");
   EXPECT_NE(e.find("gc.json: byte 53: malformed JSON: number overflow"), std::string::npos) << e;
 }
 

@@ -57,7 +57,7 @@ Garment minimal_garment() {
   return g;
 }
 
-std::string error_of(std::string_view text) {
+std::string pattern_json_error(std::string_view text) {
   return test::error_message([&] { parse_pattern_json(text, "t.json"); });
 }
 
@@ -155,43 +155,46 @@ TEST(PatternJson, OptionalFieldsTakeTheirDefaults) {
 
 TEST(PatternJson, ErrorsNameTheJsonPointerAndWhatWasExpected) {
   // A missing outline.
-  std::string e = error_of(with_piece(R"({"name": "p"})"));
+  std::string e = pattern_json_error(with_piece(R"({"name": "p"})"));
   EXPECT_NE(e.find("t.json: at /garments/0/pieces/0/outline: missing; expected the outline"),
             std::string::npos)
       << e;
   // A wrong type.
-  e = error_of(with_piece(R"({"name": "p", "grain_deg": "12", "outline": [[0,0],[1,0],[0,1]]})"));
+  e = pattern_json_error(
+      with_piece(R"({"name": "p", "grain_deg": "12", "outline": [[0,0],[1,0],[0,1]]})"));
   EXPECT_NE(e.find("/garments/0/pieces/0/grain_deg: expected a number, got the string \"12\""),
             std::string::npos)
       << e;
   // A point with three coordinates.
-  e = error_of(with_piece(R"({"name": "p", "outline": [[0,0],[1,0,5],[0,1]]})"));
+  e = pattern_json_error(with_piece(R"({"name": "p", "outline": [[0,0],[1,0,5],[0,1]]})"));
   EXPECT_NE(e.find("/garments/0/pieces/0/outline/1: expected a point [x, y]"), std::string::npos)
       << e;
   // An unknown key, named.
-  e = error_of(with_piece(R"({"name": "p", "colour": "red", "outline": [[0,0],[1,0],[0,1]]})"));
+  e = pattern_json_error(
+      with_piece(R"({"name": "p", "colour": "red", "outline": [[0,0],[1,0],[0,1]]})"));
   EXPECT_NE(e.find("/garments/0/pieces/0/colour: unknown key 'colour'"), std::string::npos) << e;
   // An edge beyond the outline.
-  e = error_of(with_piece(
+  e = pattern_json_error(with_piece(
       R"({"name": "p", "outline": [[0,0],[1,0],[0,1]],
           "edges": [{"name": "x", "from": 0, "to": 3}]})"));
   EXPECT_NE(e.find("/garments/0/pieces/0/edges/0/to: vertex 3 is beyond the outline's 3 points"),
             std::string::npos)
       << e;
   // A negative index and a fractional one.
-  e = error_of(with_piece(
+  e = pattern_json_error(with_piece(
       R"({"name": "p", "outline": [[0,0],[1,0],[0,1]],
           "edges": [{"name": "x", "from": -1, "to": 1.5}]})"));
   EXPECT_NE(e.find("/edges/0/from: expected a vertex index"), std::string::npos) << e;
   // Out of range.
-  e = error_of(with_piece(R"({"name": "p", "grain_deg": 1e9, "outline": [[0,0],[1,0],[0,1]]})"));
+  e = pattern_json_error(
+      with_piece(R"({"name": "p", "grain_deg": 1e9, "outline": [[0,0],[1,0],[0,1]]})"));
   EXPECT_NE(e.find("/grain_deg: expected a number from -3600.0 to 3600.0, got 1000000000.0"),
             std::string::npos)
       << e;
 }
 
 TEST(PatternJson, AnUnknownSeamPieceIsReportedByValidation) {
-  const std::string e = error_of(
+  const std::string e = pattern_json_error(
       R"({"format": "toile-pattern", "version": 1, "garments": [{"name": "tee",
           "pieces": [{"name": "front", "outline": [[0,0],[10,0],[10,10],[0,10]]}],
           "seams": [{"name": "side", "a": {"piece": "front", "from": 1, "to": 2},
@@ -200,7 +203,8 @@ TEST(PatternJson, AnUnknownSeamPieceIsReportedByValidation) {
 }
 
 TEST(PatternJson, AClockwiseOutlineIsRefused) {
-  const std::string e = error_of(with_piece(R"({"name": "p", "outline": [[0,0],[0,1],[1,0]]})"));
+  const std::string e =
+      pattern_json_error(with_piece(R"({"name": "p", "outline": [[0,0],[0,1],[1,0]]})"));
   EXPECT_NE(
       e.find("t.json: garment 'g', piece 'p': outline must enclose an area, counter-clockwise"),
       std::string::npos)
@@ -210,33 +214,35 @@ TEST(PatternJson, AClockwiseOutlineIsRefused) {
 TEST(PatternJson, MalformedJsonGivesTheBytePosition) {
   // The stray second comma is byte 43, counting from 1 as nlohmann does.
   const std::string text = R"({"format": "toile-pattern", "version": 1, ,})";
-  std::string e = error_of(text);
+  std::string e = pattern_json_error(text);
   EXPECT_NE(e.find("t.json: byte 43: malformed JSON: parse error at line 1, column 43"),
             std::string::npos)
       << e;
-  EXPECT_NE(error_of("").find("t.json: byte 1: malformed JSON"), std::string::npos);
+  EXPECT_NE(pattern_json_error("").find("t.json: byte 1: malformed JSON"), std::string::npos);
   // A number beyond a double's range: nlohmann gives no byte, so the
   // reader finds the literal, which starts at byte 40 (Python: text.find + 1).
-  e = error_of(R"({"format": "toile-pattern", "version": 1e999, "garments": []})");
+  e = pattern_json_error(R"({"format": "toile-pattern", "version": 1e999, "garments": []})");
   EXPECT_NE(e.find("t.json: byte 40: malformed JSON: number overflow parsing '1e999'"),
             std::string::npos)
       << e;
 }
 
 TEST(PatternJson, TheHeaderIsChecked) {
-  EXPECT_NE(error_of("[]").find("at the top level: expected a toile-pattern object"),
+  EXPECT_NE(pattern_json_error("[]").find("at the top level: expected a toile-pattern object"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"format": "toile-cloth", "version": 1, "garments": []})")
+  EXPECT_NE(pattern_json_error(R"({"format": "toile-cloth", "version": 1, "garments": []})")
                 .find("at /format: expected \"toile-pattern\", got the string \"toile-cloth\""),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"format": "toile-pattern", "version": 2, "garments": []})")
+  EXPECT_NE(pattern_json_error(R"({"format": "toile-pattern", "version": 2, "garments": []})")
                 .find("at /version: unsupported toile-pattern version 2"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"format": "toile-pattern", "version": 1, "units": "mm", "garments": []})")
+  EXPECT_NE(pattern_json_error(
+                R"({"format": "toile-pattern", "version": 1, "units": "mm", "garments": []})")
                 .find("at /units: expected \"cm\""),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"pattern": {"panels": {}}})").find("looks like a GarmentCode pattern"),
-            std::string::npos);
+  EXPECT_NE(
+      pattern_json_error(R"({"pattern": {"panels": {}}})").find("looks like a GarmentCode pattern"),
+      std::string::npos);
   // No garments at all is a valid (empty) pattern.
   EXPECT_TRUE(
       parse_pattern_json(R"({"format": "toile-pattern", "version": 1, "garments": []})", "t")

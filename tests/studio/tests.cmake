@@ -1,11 +1,13 @@
 # The studio (src/studio): GUI-free logic under GoogleTest; the tools, the
 # documents and the window under QTest on the offscreen platform; and a
-# screenshot of the whole window under xvfb-run on the xcb platform.
+# screenshot of the whole window under xvfb-run on the xcb platform. The
+# QTest programs are one source each: no unity build (in one, GCC would
+# take the test's file for a header and warn about its anonymous types).
 toile_module_test(studio_logic_tests LIBRARIES toile_studio_lib
                   SOURCES studio/studio_logic_test.cpp)
 
 add_executable(studio_gui_tests studio/studio_gui_test.cpp)
-set_target_properties(studio_gui_tests PROPERTIES AUTOMOC ON)
+set_target_properties(studio_gui_tests PROPERTIES AUTOMOC ON UNITY_BUILD OFF)
 target_link_libraries(studio_gui_tests PRIVATE toile_studio_lib toile_warnings Qt6::Test)
 target_include_directories(studio_gui_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(studio_gui_tests PRIVATE TOILE_SHARED_DATA="${TOILE_SHARED_DATA}")
@@ -28,7 +30,7 @@ add_dependencies(studio_screenshot_tests toile-studio)
 # on a desktop: the window's composition and the X server share the cores
 # with the simulation and the view's render thread (EGL offscreen).
 add_executable(studio_fitting_tests studio/studio_fitting_test.cpp)
-set_target_properties(studio_fitting_tests PROPERTIES AUTOMOC ON)
+set_target_properties(studio_fitting_tests PROPERTIES AUTOMOC ON UNITY_BUILD OFF)
 target_link_libraries(studio_fitting_tests PRIVATE toile_studio_lib toile_warnings Qt6::Test)
 target_include_directories(studio_fitting_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(studio_fitting_tests PRIVATE TOILE_SHARED_DATA="${TOILE_SHARED_DATA}")
@@ -42,7 +44,7 @@ set_tests_properties(studio_fitting_tests PROPERTIES TIMEOUT 900 LABELS slow RUN
 
 # The pattern workspace: no GL, so the offscreen platform.
 add_executable(studio_pattern_tests studio/studio_pattern_test.cpp)
-set_target_properties(studio_pattern_tests PROPERTIES AUTOMOC ON)
+set_target_properties(studio_pattern_tests PROPERTIES AUTOMOC ON UNITY_BUILD OFF)
 target_link_libraries(studio_pattern_tests PRIVATE toile_studio_lib toile_warnings Qt6::Test)
 target_include_directories(studio_pattern_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(studio_pattern_tests PRIVATE TOILE_SHARED_DATA="${TOILE_SHARED_DATA}")
