@@ -229,6 +229,12 @@ int run_drape(const DrapeJob& job) {
         garment.name.c_str(), body.source.c_str(), report.particles, report.body_triangles,
         report.seconds_total, report.seconds_sewing, report.seconds_settle, report.seam_gap_max_mm,
         report.penetrating_particles, report.strain_p99, std::string(verdict_name(report)).c_str());
+    if (report.quality.self_intersections > 0) {
+      std::fprintf(messages,
+                   "note: %d pairs of the garment's triangles pass through each other (reported, "
+                   "not judged: the solver has no cloth-cloth collision yet)\n",
+                   report.quality.self_intersections);
+    }
     for (const std::string* out : {&job.glb, &job.obj, &job.report}) {
       if (!out->empty() && *out != "-") std::fprintf(messages, "wrote %s\n", out->c_str());
     }

@@ -118,6 +118,7 @@ nlohmann::json quality_json(const DrapeQuality& q) {
           {"non_manifold_edges", q.non_manifold_edges},
           {"degenerate_triangles", q.degenerate_triangles},
           {"folded_edges", q.folded_edges},
+          {"self_intersections", q.self_intersections},
           {"seam_gap_after_merge_mm", q.seam_gap_after_merge_mm},
           {"widest_seam_after_merge", q.widest_seam_after_merge},
           {"particles_below_floor", q.particles_below_floor},

@@ -11,6 +11,7 @@
 
 #include "toile/disjoint_sets.hpp"
 #include "toile/geometry/polygon.hpp"
+#include "toile/mesh/self_intersection.hpp"
 
 namespace toile {
 namespace {
@@ -179,6 +180,15 @@ double point_segment_distance(const Vector3d& q, const Vector3d& a, const Vector
   const Vector3d d = b - a;
   const double t = std::clamp((q - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
   return (a + t * d - q).norm();
+}
+
+// The cloth's triangles as a mesh of its particles.
+TriangleMesh cloth_surface(const ClothModel& cloth) {
+  TriangleMesh mesh;
+  mesh.positions = cloth.positions;
+  mesh.triangles.reserve(cloth.triangles.size());
+  for (const Triangle& t : cloth.triangles) mesh.triangles.push_back(t.v);
+  return mesh;
 }
 
 void measure_topology(const ClothModel& cloth, DrapeQuality& q) {
@@ -485,6 +495,7 @@ DrapeQuality measure_drape_quality(const Garment& garment, const ClothModel& clo
   q.pattern_openings = openings.loops;
   q.pattern_free_edge_cm = openings.length_cm;
   measure_topology(cloth, q);
+  q.self_intersections = static_cast<int>(self_intersecting_pairs(cloth_surface(cloth)).size());
   const PieceSurfaces surfaces(cloth, static_cast<int>(garment.pieces.size()), grid_cm);
   measure_coverage(garment, surfaces, grid_cm, q);
   measure_seams(garment, cloth, grid_cm, q);

@@ -60,6 +60,10 @@ struct DrapeQuality {
   int non_manifold_edges = 0;         ///< edges of three or more triangles (reported, not judged)
   int degenerate_triangles = 0;       ///< 3D area under 1% of the rest area
   int folded_edges = 0;  ///< neighbours turned more than 150° onto each other (reported)
+  /// Pairs of the cloth's triangles that pass through each other
+  /// (self_intersecting_pairs): reported, not yet judged, as the solver has
+  /// no cloth–cloth collision (issue 17).
+  int self_intersections = 0;
   double seam_gap_after_merge_mm = 0.0;
   std::string widest_seam_after_merge;  ///< the seam of that gap
   int particles_below_floor = 0;        ///< more than 1 cm below the body's lowest point
