@@ -18,6 +18,7 @@
 
 #include "toile/avatar/avatar.hpp"
 #include "toile/avatar/convex_hull.hpp"
+#include "toile/geometry/monotone_cubic.hpp"
 
 namespace toile::avatar_model {
 
@@ -25,35 +26,16 @@ inline constexpr double kPi = std::numbers::pi;
 
 using Eigen::Vector3d;
 
-// Monotone piecewise-cubic interpolation (Fritsch & Carlson 1980, "Monotone
-// piecewise cubic interpolation"): the torso's profiles follow the key
-// sections without overshooting between them.
+// Monotone piecewise-cubic interpolation (geometry/monotone_cubic.hpp):
+// the torso's profiles follow the key sections without overshooting between
+// them.
 class MonotoneCubic {
  public:
   MonotoneCubic() = default;
-  MonotoneCubic(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
-    const size_t n = x_.size();
-    std::vector<double> delta(n - 1);
-    for (size_t i = 0; i + 1 < n; ++i) delta[i] = (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
-    slope_.assign(n, 0.0);
-    slope_[0] = delta[0];
-    slope_[n - 1] = delta[n - 2];
-    for (size_t i = 1; i + 1 < n; ++i)
-      slope_[i] = delta[i - 1] * delta[i] <= 0.0 ? 0.0 : 0.5 * (delta[i - 1] + delta[i]);
-    for (size_t i = 0; i + 1 < n; ++i) {
-      if (delta[i] == 0.0) {
-        slope_[i] = slope_[i + 1] = 0.0;
-        continue;
-      }
-      const double a = slope_[i] / delta[i], b = slope_[i + 1] / delta[i];
-      const double r = a * a + b * b;
-      if (r > 9.0) {  // the Fritsch–Carlson circle: rescale to keep monotone
-        const double t = 3.0 / std::sqrt(r);
-        slope_[i] = t * a * delta[i];
-        slope_[i + 1] = t * b * delta[i];
-      }
-    }
-  }
+  MonotoneCubic(std::vector<double> x, std::vector<double> y)
+      : x_(std::move(x)),
+        y_(std::move(y)),
+        slope_(geometry::fritsch_carlson_slopes<double>(x_, y_)) {}
   double operator()(double x) const {
     if (x <= x_.front()) return y_.front();
     if (x >= x_.back()) return y_.back();

@@ -3,42 +3,22 @@
 #include <algorithm>
 #include <cmath>
 
+#include "toile/geometry/monotone_cubic.hpp"
+
 namespace toile {
 
 Curve::Curve(std::span<const float> x, std::span<const float> y, Interpolation interpolation)
     : x_(x.begin(), x.end()) {
   const std::size_t n = x.size();
-  std::vector<float> secant(n - 1), slope(n);
+  std::vector<float> secant(n - 1);
   for (std::size_t k = 0; k + 1 < n; ++k) secant[k] = (y[k + 1] - y[k]) / (x[k + 1] - x[k]);
-  if (interpolation == Interpolation::kMonotoneCubic && n > 2) {
-    // Fritsch & Carlson (1980), "Monotone piecewise cubic interpolation":
-    // start from averaged secants, zero at local extrema, then shrink each
-    // segment's end slopes into the circle of radius 3 that guarantees
-    // monotonicity.
-    slope[0] = secant[0];
-    slope[n - 1] = secant[n - 2];
-    for (std::size_t k = 1; k + 1 < n; ++k) {
-      slope[k] = (secant[k - 1] * secant[k] <= 0.0f) ? 0.0f : 0.5f * (secant[k - 1] + secant[k]);
-    }
-    for (std::size_t k = 0; k + 1 < n; ++k) {
-      if (secant[k] == 0.0f) {
-        slope[k] = slope[k + 1] = 0.0f;
-        continue;
-      }
-      const float a = slope[k] / secant[k], b = slope[k + 1] / secant[k];
-      const float r2 = a * a + b * b;
-      if (r2 > 9.0f) {
-        const float t = 3.0f / std::sqrt(r2);
-        slope[k] = t * a * secant[k];
-        slope[k + 1] = t * b * secant[k];
-      }
-    }
-  } else {
+  const bool cubic = interpolation == Interpolation::kMonotoneCubic && n > 2;
+  std::vector<float> slope = cubic ? geometry::fritsch_carlson_slopes(x, y) : std::vector<float>(n);
+  if (!cubic) {
     slope[0] = secant[0];
     slope[n - 1] = secant[n - 2];
   }
   coef_.resize(n - 1);
-  const bool cubic = interpolation == Interpolation::kMonotoneCubic && n > 2;
   for (std::size_t k = 0; k + 1 < n; ++k) {
     if (!cubic) {
       coef_[k] = {y[k], secant[k], 0.0f, 0.0f};

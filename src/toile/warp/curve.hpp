@@ -1,7 +1,8 @@
 #pragma once
 // One-dimensional interpolating curves through mesh rows and columns, used by
-// the two-pass warp: linear, or monotone cubic (Fritsch–Carlson), which never
-// overshoots its knots, so a monotone set of knots gives a monotone curve.
+// the two-pass warp: linear, or monotone cubic (Fritsch–Carlson,
+// geometry/monotone_cubic.hpp), which never overshoots its knots, so a
+// monotone set of knots gives a monotone curve.
 
 #include <array>
 #include <span>

@@ -3,5 +3,5 @@
 toile_module(warp
   SOURCES warp/control_mesh.cpp warp/curve.cpp warp/inverse_bilinear_warp.cpp
           warp/sampling_map.cpp warp/two_pass_warp.cpp
-  DEPENDS toile_base toile::opencv
+  DEPENDS toile_base toile_geometry toile::opencv
   PRIVATE_DEPENDS TBB::tbb)
