@@ -4,6 +4,7 @@
 #include <map>
 
 #include "studio/image_convert.hpp"
+#include "studio/qt_types.hpp"
 #include "toile/catalog/catalog.hpp"
 #include "toile/catalog/references.hpp"
 #include "toile/error.hpp"
@@ -40,7 +41,7 @@ class CatalogLibrary : public AssetLibrary {
   }
 
   QString description() const override {
-    return QString("catalog %1").arg(QString::fromStdString(catalog_->dir().string()));
+    return QString("catalog %1").arg(to_qstring(catalog_->dir()));
   }
 
   std::vector<PhotoAsset> photos() override {

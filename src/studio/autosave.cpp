@@ -3,6 +3,8 @@
 #include <QMessageBox>
 #include <QUndoStack>
 
+#include "studio/qt_types.hpp"
+
 namespace toile::studio {
 
 Autosave::Autosave(StudioDocument* doc, RecoveryStore store, int delay_ms, QObject* parent)
@@ -35,8 +37,8 @@ void Autosave::offer(QWidget* parent,
   const std::vector<RecoveredDocument> found = store_.left_by_crashes();
   if (found.empty()) return;
   const RecoveredDocument& r = found.front();
-  const QString name = r.original.empty() ? tr("an untitled document")
-                                          : QString::fromStdString(r.original.filename().string());
+  const QString name =
+      r.original.empty() ? tr("an untitled document") : to_qstring(r.original.filename());
   const auto answer = QMessageBox::question(
       parent, tr("Recover unsaved changes"),
       tr("Toile Studio did not close normally. Changes to %1 from %2 were saved for recovery.\n\n"

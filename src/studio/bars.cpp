@@ -12,6 +12,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "studio/qt_types.hpp"
 #include "toile/error.hpp"
 
 namespace toile::studio {
@@ -93,7 +94,7 @@ void StyleBar::reload() {
   list_->clear();
   for (const PhotoAsset& p : photos_) {
     auto* item = new QListWidgetItem(rounded(p.thumbnail, 96), QString::fromStdString(p.name));
-    item->setToolTip(QString::fromStdString(p.file.string()));
+    item->setToolTip(to_qstring(p.file));
     list_->addItem(item);
   }
 }

@@ -12,6 +12,7 @@
 
 #include "studio/fitting_view.hpp"
 #include "studio/image_convert.hpp"
+#include "studio/qt_types.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/drape/drape_output.hpp"
 #include "toile/drape/fit_map.hpp"
@@ -80,7 +81,7 @@ void FittingWorkspace::set_avatar(const std::string& size) {
 }
 
 void FittingWorkspace::load_body_file(const fs::path& file) {
-  body_label_->setText(tr("Reading %1…").arg(QString::fromStdString(file.filename().string())));
+  body_label_->setText(tr("Reading %1…").arg(to_qstring(file.filename())));
   make_body([file] { return load_body(file); }, tr("Import body"));
 }
 
@@ -431,7 +432,7 @@ void FittingWorkspace::export_mesh(const fs::path& file, const QString& what,
   if (!need_result(what)) return;
   try {
     write(file, *body_, result_->cloth);
-    emit status(tr("Wrote %1").arg(QString::fromStdString(file.string())));
+    emit status(tr("Wrote %1").arg(to_qstring(file)));
   } catch (const std::exception& e) {
     emit error(what, QString::fromUtf8(e.what()));
   }
@@ -456,7 +457,7 @@ void FittingWorkspace::export_views(const fs::path& dir) {
   if (!failed.isEmpty()) {
     emit error(tr("Export views"), failed.join("\n"));
   } else {
-    emit status(tr("Wrote five views to %1").arg(QString::fromStdString(dir.string())));
+    emit status(tr("Wrote five views to %1").arg(to_qstring(dir)));
   }
 }
 

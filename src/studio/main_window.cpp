@@ -13,6 +13,7 @@
 #include "studio/fitting_workspace.hpp"
 #include "studio/pattern_workspace.hpp"
 #include "studio/photo_piece.hpp"
+#include "studio/qt_types.hpp"
 #include "studio/theme.hpp"
 #include "toile/avatar/avatar.hpp"
 #include "toile/error.hpp"
@@ -159,8 +160,7 @@ bool MainWindow::piece_from_selected_region(double px_per_cm) {
 
 void MainWindow::update_title() {
   const StudioDocument& doc = mapping_->document();
-  const QString name =
-      doc.file().empty() ? tr("Untitled") : QString::fromStdString(doc.file().filename().string());
+  const QString name = doc.file().empty() ? tr("Untitled") : to_qstring(doc.file().filename());
   setWindowTitle(QString("%1[*] — Toile Studio").arg(name));
   setWindowModified(doc.modified());
 }

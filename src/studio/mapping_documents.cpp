@@ -15,6 +15,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "studio/document_edits.hpp"
+#include "studio/qt_types.hpp"
 #include "studio/snap_region.hpp"
 #include "toile/error.hpp"
 #include "toile/image/image_io.hpp"
@@ -25,10 +26,6 @@ namespace toile::studio {
 namespace {
 
 constexpr int kMaxRecent = 8;
-
-QString q(const fs::path& p) {
-  return QString::fromStdString(p.string());
-}
 
 // A document to open: parsed on the GUI thread (the XML is small), its
 // photo read off it (a large photo takes a while).
@@ -86,7 +83,7 @@ void MappingWorkspace::open_document(const fs::path& file) {
     return;
   }
   run_job<Loaded>(
-      tr("Opening %1…").arg(q(file.filename())), [l] { return with_photo(l); },
+      tr("Opening %1…").arg(to_qstring(file.filename())), [l] { return with_photo(l); },
       [this](const Loaded& r) {
         if (!r.error.isEmpty()) {
           emit error(tr("Open"), r.error);
@@ -100,7 +97,7 @@ void MappingWorkspace::open_document(const fs::path& file) {
         }
         add_recent(r.file);
         loaded_once_ = true;
-        emit status(tr("Opened %1").arg(q(r.file)), 4000);
+        emit status(tr("Opened %1").arg(to_qstring(r.file)), 4000);
         emit loaded();
       });
 }
@@ -111,7 +108,7 @@ void MappingWorkspace::new_document(const fs::path& photo, const std::string& hr
   l.photo_file = fs::absolute(photo);
   l.doc.photo_href = href.empty() ? l.photo_file.generic_string() : href;
   run_job<Loaded>(
-      tr("Loading %1…").arg(q(photo.filename())), [l] { return with_photo(l); },
+      tr("Loading %1…").arg(to_qstring(photo.filename())), [l] { return with_photo(l); },
       [this](const Loaded& r) {
         if (!r.error.isEmpty()) {
           emit error(tr("New document"), r.error);
@@ -156,7 +153,7 @@ bool MappingWorkspace::save_to(const fs::path& file) {
   }
   autosave_.clear();
   add_recent(file);
-  emit status(tr("Saved %1").arg(q(file)), 4000);
+  emit status(tr("Saved %1").arg(to_qstring(file)), 4000);
   return true;
 }
 
@@ -165,7 +162,7 @@ void MappingWorkspace::export_to(const fs::path& file) {
   const FabricSet fabrics = doc_.fabrics();
   const cv::Mat photo = doc_.photo();
   run_job<QString>(
-      tr("Exporting %1 at full resolution…").arg(q(file.filename())),
+      tr("Exporting %1 at full resolution…").arg(to_qstring(file.filename())),
       [=] {
         try {
           validate_mapping_document(doc, file.string());
@@ -180,7 +177,7 @@ void MappingWorkspace::export_to(const fs::path& file) {
         if (!failure.isEmpty()) {
           emit error(tr("Export"), failure);
         } else {
-          emit status(tr("Exported %1").arg(q(file)), 5000);
+          emit status(tr("Exported %1").arg(to_qstring(file)), 5000);
         }
         emit exported(failure.isEmpty());
       });
@@ -189,7 +186,7 @@ void MappingWorkspace::export_to(const fs::path& file) {
 void MappingWorkspace::add_recent(const fs::path& file) {
   QSettings settings;
   QStringList recent = settings.value("recent").toStringList();
-  const QString f = q(fs::absolute(file));
+  const QString f = to_qstring(fs::absolute(file));
   recent.removeAll(f);
   recent.prepend(f);
   while (recent.size() > kMaxRecent) recent.removeLast();
@@ -213,7 +210,7 @@ void MappingWorkspace::rebuild_recent_menu() {
 
 std::optional<fs::path> MappingWorkspace::ask_save_path() {
   const fs::path start = doc_.file().empty() ? suggested_file_ : doc_.file();
-  QString f = QFileDialog::getSaveFileName(this, tr("Save mapping document"), q(start),
+  QString f = QFileDialog::getSaveFileName(this, tr("Save mapping document"), to_qstring(start),
                                            tr("Mapping documents (*.xml)"));
   if (f.isEmpty()) return std::nullopt;
   if (QFileInfo(f).suffix().isEmpty()) f += ".xml";
@@ -225,7 +222,7 @@ bool MappingWorkspace::confirm_discard() {
   const auto answer = QMessageBox::question(
       this, tr("Unsaved changes"),
       tr("%1 has changes that are not saved. Save them first?")
-          .arg(doc_.file().empty() ? tr("This document") : q(doc_.file().filename())),
+          .arg(doc_.file().empty() ? tr("This document") : to_qstring(doc_.file().filename())),
       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Save) {

@@ -7,6 +7,7 @@
 #include <QToolButton>
 
 #include "studio/pattern_edits.hpp"
+#include "studio/qt_types.hpp"
 #include "studio/theme.hpp"
 #include "toile/error.hpp"
 #include "toile/pattern/cloth_format.hpp"
@@ -277,7 +278,7 @@ bool PatternWorkspace::open_file(const fs::path& file) {
     for (const auto& [piece, fabric] : fabrics)
       if (garment_.find_piece(piece)) piece_fabrics_[piece] = fabric;
     committed_.fabrics = piece_fabrics_;
-    emit status(tr("Opened %1").arg(QString::fromStdString(file.string())));
+    emit status(tr("Opened %1").arg(to_qstring(file)));
     return true;
   } catch (const std::exception& e) {
     emit error(tr("Open pattern"), QString::fromUtf8(e.what()));
@@ -315,7 +316,7 @@ bool PatternWorkspace::save_file(const fs::path& file) {
     } else if (fs::exists(side)) {
       fs::remove(side);
     }
-    emit status(tr("Saved %1").arg(QString::fromStdString(file.string())));
+    emit status(tr("Saved %1").arg(to_qstring(file)));
     return true;
   } catch (const std::exception& e) {
     emit error(tr("Save pattern"), QString::fromUtf8(e.what()));

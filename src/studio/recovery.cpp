@@ -9,6 +9,7 @@
 #include <QJsonObject>
 #include <QStandardPaths>
 
+#include "studio/qt_types.hpp"
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
 
@@ -38,7 +39,7 @@ void RecoveryStore::write(const MappingDocument& doc, const fs::path& original) 
   QJsonObject info{
       {"version", kRecoveryVersion},
       {"pid", static_cast<qint64>(pid_)},
-      {"document", QString::fromStdString(original.string())},
+      {"document", to_qstring(original)},
       {"saved", QDateTime::currentDateTimeUtc().toString(Qt::ISODate)},
   };
   // The info file last: a recovery counts only once both are complete.

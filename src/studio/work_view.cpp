@@ -188,7 +188,7 @@ void WorkView::mousePressEvent(QMouseEvent* event) {
     viewport()->update();
     if (measure_.size() == 2) {
       measuring_ = false;
-      emit measured(qt(measure_[0]), qt(measure_[1]));
+      emit measured(to_qpoint(measure_[0]), to_qpoint(measure_[1]));
     }
     return;
   }
@@ -268,13 +268,13 @@ void WorkView::mousePressEvent(QMouseEvent* event) {
       } else {
         if (!shift) selected_points_.clear();
         drag_ = Drag::kRubberBand;
-        band_ = QRectF(qt(p), qt(p));
+        band_ = QRectF(to_qpoint(p), to_qpoint(p));
       }
       break;
     }
     case Tool::kSnap:
       drag_ = Drag::kSnapRect;
-      band_ = QRectF(qt(p), qt(p));
+      band_ = QRectF(to_qpoint(p), to_qpoint(p));
       break;
     case Tool::kPan:
       break;
@@ -285,7 +285,7 @@ void WorkView::mousePressEvent(QMouseEvent* event) {
 void WorkView::mouseMoveEvent(QMouseEvent* event) {
   const cv::Point2f p = to_photo(event->position().toPoint());
   cursor_ = p;
-  emit cursor_moved(qt(p));
+  emit cursor_moved(to_qpoint(p));
   switch (drag_) {
     case Drag::kPan: {
       const QPoint d = event->position().toPoint() - pan_origin_;
@@ -318,7 +318,7 @@ void WorkView::mouseMoveEvent(QMouseEvent* event) {
     }
     case Drag::kRubberBand:
     case Drag::kSnapRect:
-      band_ = QRectF(qt(press_), qt(p)).normalized();
+      band_ = QRectF(to_qpoint(press_), to_qpoint(p)).normalized();
       break;
     case Drag::kSplit:
       split_x_ = std::clamp(static_cast<double>(p.x), 0.0, sceneRect().width());

@@ -14,20 +14,11 @@
 #include <QPolygonF>
 #include <opencv2/core.hpp>
 
+#include "studio/qt_types.hpp"
 #include "studio/render_service.hpp"
 #include "studio/studio_document.hpp"
 
 namespace toile::studio {
-
-/// Photo pixels as Qt points (the view's scene is in photo pixels).
-inline QPointF qt(cv::Point2f p) {
-  return {p.x, p.y};
-}
-inline QPolygonF qt(const Polygon& poly) {
-  QPolygonF out;
-  for (const cv::Point2f& p : poly) out << qt(p);
-  return out;
-}
 
 enum class Tool { kSelect, kRegion, kMesh, kSnap, kPan };
 

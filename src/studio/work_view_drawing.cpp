@@ -56,8 +56,8 @@ void WorkView::drawBackground(QPainter* painter, const QRectF& rect) {
 // transform reset, so that pens and handles keep their screen size.
 struct WorkView::ToView {
   QTransform transform;
-  QPointF operator()(cv::Point2f p) const { return transform.map(qt(p)); }
-  QPolygonF operator()(const Polygon& poly) const { return transform.map(qt(poly)); }
+  QPointF operator()(cv::Point2f p) const { return transform.map(to_qpoint(p)); }
+  QPolygonF operator()(const Polygon& poly) const { return transform.map(to_qpolygon(poly)); }
 };
 
 void WorkView::drawForeground(QPainter* painter, const QRectF&) {
