@@ -8,7 +8,7 @@
 //                               verdict is ok, red when it failed, grey when
 //                               it could not be draped
 //   gallery.md                  the sheets and a table of every drape's
-//                               verdict, strain and reasons
+//                               verdict, strain, self-crossings and reasons
 // `make gallery` runs it from the release build. It exits 0 when it wrote
 // everything, whatever the verdicts say: the page is the result.
 
@@ -47,6 +47,7 @@ constexpr int kCaption = 44;  // px under each view
 struct Entry {
   std::string garment, verdict;  // verdict: "ok", "failed", "error"
   double p99 = 0, max = 0, seconds = 0;
+  int self_crossings = -1;  // crossing triangle pairs of the drape; -1 when not draped
   std::vector<std::string> reasons;
   cv::Mat view;
 };
@@ -96,6 +97,7 @@ Entry drape_one(const std::string& name, const Garment& garment, const DrapeBody
     if (r.report.verdict) e.reasons = r.report.verdict->reasons;
     e.p99 = r.report.strain_p99;
     e.max = r.report.strain_max;
+    if (r.report.quality.measured) e.self_crossings = r.report.quality.self_intersections;
     e.view = render_three_quarter(body, r.cloth);
   } catch (const std::runtime_error& error) {
     e.verdict = "error";
@@ -160,7 +162,9 @@ int main(int argc, char** argv) {
           "draped with the default settings (2 cm grid) on the built-in avatar and every body "
           "in `../shared/data/bodies`, written by `make gallery` (`bench/gallery.cpp`). Each "
           "view is framed by its verdict (`docs/formats/drape-report.md`): green ok, red "
-          "failed, grey not draped.\n\n";
+          "failed, grey not draped. Self-crossings: pairs of the draped cloth's triangles that "
+          "pass through each other (`quality.self_intersections`; not judged yet: the solver "
+          "has no cloth-cloth collision).\n\n";
     int ok = 0, total = 0;
     std::ostringstream tables;
     for (const auto& [body_name, body] : bodies) {
@@ -183,13 +187,15 @@ int main(int argc, char** argv) {
       total += static_cast<int>(entries.size());
       tables << "## " << body_name << " (" << body_ok << " of " << entries.size() << " ok)\n\n"
              << "![" << body_name << "](images/gallery/" << body_name << ".jpg)\n\n"
-             << "| garment | verdict | strain p99 | strain max | s | reasons |\n"
-             << "|---|---|---|---|---|---|\n";
+             << "| garment | verdict | strain p99 | strain max | self-crossings | s | reasons |\n"
+             << "|---|---|---|---|---|---|---|\n";
       for (const Entry& e : entries) {
         std::string reasons;
         for (const std::string& r : e.reasons) reasons += (reasons.empty() ? "" : "; ") + r;
         char numbers[96];
-        std::snprintf(numbers, sizeof numbers, "%.3f | %.2f | %.1f", e.p99, e.max, e.seconds);
+        const std::string crossings = e.self_crossings < 0 ? "–" : std::to_string(e.self_crossings);
+        std::snprintf(numbers, sizeof numbers, "%.3f | %.2f | %s | %.1f", e.p99, e.max,
+                      crossings.c_str(), e.seconds);
         tables << "| " << e.garment << " | " << e.verdict << " | " << numbers << " | "
                << markdown_cell(reasons) << " |\n";
       }
