@@ -74,24 +74,26 @@ void MainWindow::connect_pattern() {
           &MainWindow::ask_photo_piece_scale);
   // The other way to the scale: two clicks on the photo and their real distance.
   connect(pattern_, &PatternWorkspace::photo_piece_measure_requested, this, [this] {
-    if (!mapping_->document().selected_region()) {
-      show_error(tr("Piece from photo region"),
-                 tr("Select a region in the Mapping workspace first."));
-      return;
-    }
+    if (!selected_photo_region()) return;
     set_workspace(Workspace::kMapping);
     mapping_->work_view()->start_measure();
   });
 }
 
-// A piece from the selected photo region at the scale the designer gives.
-void MainWindow::ask_photo_piece_scale() {
+// The mapping's selected region for a piece; null (and says so) when none is.
+const RegionSpec* MainWindow::selected_photo_region() {
   const RegionSpec* r = mapping_->document().selected_region();
   if (!r) {
     show_error(tr("Piece from photo region"),
                tr("Select a region in the Mapping workspace first."));
-    return;
   }
+  return r;
+}
+
+// A piece from the selected photo region at the scale the designer gives.
+void MainWindow::ask_photo_piece_scale() {
+  const RegionSpec* r = selected_photo_region();
+  if (!r) return;
   bool ok = false;
   // The region's fabric scale is the designer's own estimate of the photo's scale.
   const double scale = QInputDialog::getDouble(

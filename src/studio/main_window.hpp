@@ -80,6 +80,7 @@ class MainWindow : public QMainWindow {
   void add_workspace_switch(QToolBar* top, QMenu* view);
   void connect_mapping();
   void connect_pattern();
+  const RegionSpec* selected_photo_region();
   void ask_photo_piece_scale();
   void show_status(const QString& text, int timeout_ms);
   void show_progress(const QString& what);

@@ -23,10 +23,7 @@ NamedMesh in_file_axes(NamedMesh mesh, const Eigen::Matrix3d& to_file_axes) {
 
 NamedMesh garment_mesh(const ClothModel& cloth, std::vector<int>* particle_of_vertex) {
   if (particle_of_vertex) particle_of_vertex->clear();
-  TriangleMesh welded;
-  welded.positions = cloth.positions;
-  for (const Triangle& t : cloth.triangles) welded.triangles.push_back(t.v);
-  const std::vector<Eigen::Vector3d> normals = vertex_normals(welded);
+  const std::vector<Eigen::Vector3d> normals = vertex_normals(cloth_surface(cloth));
 
   NamedMesh out;
   out.name = "garment";

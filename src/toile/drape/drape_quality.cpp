@@ -182,15 +182,6 @@ double point_segment_distance(const Vector3d& q, const Vector3d& a, const Vector
   return (a + t * d - q).norm();
 }
 
-// The cloth's triangles as a mesh of its particles.
-TriangleMesh cloth_surface(const ClothModel& cloth) {
-  TriangleMesh mesh;
-  mesh.positions = cloth.positions;
-  mesh.triangles.reserve(cloth.triangles.size());
-  for (const Triangle& t : cloth.triangles) mesh.triangles.push_back(t.v);
-  return mesh;
-}
-
 void measure_topology(const ClothModel& cloth, DrapeQuality& q) {
   const auto edges = edge_uses(cloth);
   DisjointSets loops(cloth.particle_count());

@@ -65,14 +65,14 @@ bool crosses(const TriangleMesh& mesh, const Triangle& s, const Triangle& t) {
   switch (shared_vertices(s, t)) {
     case 0:
       return edge_pierces(mesh, s, t, -1) || edge_pierces(mesh, t, s, -1);
-    case 1: {
-      int in_s = 0, in_t = 0;
-      while (s[static_cast<std::size_t>(in_s)] != t[0] &&
-             s[static_cast<std::size_t>(in_s)] != t[1] && s[static_cast<std::size_t>(in_s)] != t[2])
-        ++in_s;
-      while (t[static_cast<std::size_t>(in_t)] != s[static_cast<std::size_t>(in_s)]) ++in_t;
-      return edge_pierces(mesh, s, t, in_s) || edge_pierces(mesh, t, s, in_t);
-    }
+    case 1:
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          if (s[static_cast<std::size_t>(i)] == t[static_cast<std::size_t>(j)])
+            return edge_pierces(mesh, s, t, i) || edge_pierces(mesh, t, s, j);
+        }
+      }
+      return false;
     default:
       return false;
   }
@@ -99,13 +99,14 @@ std::uint64_t cell_key(const std::array<std::int64_t, 3>& c) {
 }
 
 Grid grid_for(const TriangleMesh& mesh, const std::vector<Eigen::AlignedBox3d>& boxes) {
+  const Eigen::AlignedBox3d bounds = mesh_bounds(mesh);
   Grid g;
-  g.origin = mesh_bounds(mesh).min();
+  g.origin = bounds.min();
   double edges = 0.0;
   for (const Eigen::AlignedBox3d& b : boxes) edges += b.diagonal().norm();
   g.cell = std::max(2.0 * edges / static_cast<double>(std::max<std::size_t>(boxes.size(), 1)),
                     // At most 2^21 cells a side.
-                    mesh_bounds(mesh).diagonal().maxCoeff() / 1e6);
+                    bounds.diagonal().maxCoeff() / 1e6);
   if (!(g.cell > 0.0)) g.cell = 1.0;
   return g;
 }

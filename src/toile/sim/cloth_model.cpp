@@ -55,6 +55,14 @@ double rest_area(const Triangle& triangle) {
   return area_cm2 * kMetresPerCm * kMetresPerCm;
 }
 
+TriangleMesh cloth_surface(const ClothModel& model) {
+  TriangleMesh mesh;
+  mesh.positions = model.positions;
+  mesh.triangles.reserve(model.triangles.size());
+  for (const Triangle& t : model.triangles) mesh.triangles.push_back(t.v);
+  return mesh;
+}
+
 std::vector<double> particle_areas(const ClothModel& model) {
   std::vector<double> areas(model.positions.size(), 0.0);
   for (const Triangle& t : model.triangles) {

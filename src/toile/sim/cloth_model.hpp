@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "toile/mesh/triangle_mesh.hpp"
 #include "toile/pattern/discretize.hpp"  // SpringKind
 
 namespace toile {
@@ -110,6 +111,10 @@ double rest_area(const Triangle& triangle);
 /// Each particle's share of the rest area (m²): one third of the rest area of
 /// every triangle it is a corner of.
 std::vector<double> particle_areas(const ClothModel& model);
+
+/// The cloth's triangles as a mesh of its particles (one vertex per
+/// particle, so pieces welded at a seam share their vertices there).
+TriangleMesh cloth_surface(const ClothModel& model);
 
 /// Checks a model before it is simulated: per-particle arrays of one size,
 /// every index in range, finite values, no spring or triangle that repeats a
