@@ -84,6 +84,8 @@ struct DrapeJob {
   double grid_cm = 2.0;
   PlacementMode placement = PlacementMode::kPattern;
   Integrator integrator = Integrator::kXpbd;
+  /// mm the cloth keeps from itself; 0: no self-collision.
+  double self_collision_mm = 1e3 * DrapeSettings().solver.self_collision_thickness;
   bool no_octree = false;
   DrapeStage stop_after = DrapeStage::kDraped;
   std::string glb = "drape.glb", obj, renders, fit_map, report;  ///< empty: not written

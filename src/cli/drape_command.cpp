@@ -170,6 +170,7 @@ int run_drape(const DrapeJob& job) {
   settings.collider.use_octree = !job.no_octree;
   settings.placement.mode = job.placement;
   settings.solver.integrator = job.integrator;
+  settings.solver.self_collision_thickness = 1e-3 * job.self_collision_mm;
   settings.stop_after = job.stop_after;
 
   const DrapeBody body =
@@ -232,7 +233,8 @@ int run_drape(const DrapeJob& job) {
     if (report.quality.self_intersections > 0) {
       std::fprintf(messages,
                    "note: %d pairs of the garment's triangles pass through each other (reported, "
-                   "not judged: the solver has no cloth-cloth collision yet)\n",
+                   "not judged; --self-collision keeps a cloth that has come free of itself "
+                   "so)\n",
                    report.quality.self_intersections);
     }
     for (const std::string* out : {&job.glb, &job.obj, &job.report}) {
@@ -312,6 +314,10 @@ Runner add_drape_command(CLI::App& app) {
   cmd->add_option("--solver", job->integrator, "xpbd, or the paper's explicit integrator")
       ->transform(CLI::CheckedTransformer(solvers).description(""))
       ->default_str("xpbd");
+  cmd->add_option("--self-collision", job->self_collision_mm,
+                  "Distance the cloth keeps from itself (mm; 0: it may pass through itself)")
+      ->check(finite_range(0.0, 20.0))
+      ->capture_default_str();
   const std::map<std::string, DrapeStage> stages{{"arranged", DrapeStage::kArranged},
                                                  {"sewn", DrapeStage::kSewn},
                                                  {"draped", DrapeStage::kDraped}};

@@ -6,3 +6,7 @@ toile_module_test(drape_placement_tests LIBRARIES toile_drape
                   SOURCES drape/carried_placement_test.cpp LABELS slow)
 toile_module_test(drape_matrix_tests LIBRARIES toile_drape SOURCES drape/drape_matrix_test.cpp
                   LABELS slow)
+# Self-collision: a sheet folding onto the floor and whole drapes, each
+# seconds long, so slow.
+toile_module_test(drape_self_collision_tests LIBRARIES toile_drape
+                  SOURCES drape/self_collision_test.cpp LABELS slow)

@@ -10,6 +10,7 @@
 #include "toile/collide/collider.hpp"
 #include "toile/drape/fit_map.hpp"
 #include "toile/error.hpp"
+#include "toile/mesh/self_intersection.hpp"
 #include "toile/sim/garment_cloth.hpp"
 
 namespace toile {
@@ -134,6 +135,84 @@ void note_open_seams(const ClothModel& model, const Garment& garment, double tol
     std::snprintf(line, sizeof line, "seam %s is still open by %.1f mm", name.c_str(), 1e3 * gap);
     report.notes.push_back(line);
   }
+}
+
+// Each particle's neighbours over the cloth's triangles.
+struct ParticleRings {
+  explicit ParticleRings(const ClothModel& model)
+      : around(static_cast<std::size_t>(model.particle_count())) {
+    for (const Triangle& t : model.triangles) {
+      for (const int a : t.v) {
+        for (const int b : t.v) {
+          if (a != b) around[static_cast<std::size_t>(a)].push_back(b);
+        }
+      }
+    }
+  }
+  std::vector<std::vector<int>> around;
+};
+
+// The particles of the cloth's crossing triangles and of the two rings
+// around them (1 each).
+std::vector<char> near_crossings(const ClothModel& model,
+                                 const std::vector<Eigen::Vector3d>& positions,
+                                 const ParticleRings& rings) {
+  TriangleMesh surface = cloth_surface(model);
+  for (std::size_t i = 0; i < positions.size(); ++i) surface.positions[i] = positions[i];
+  std::vector<char> near(positions.size(), 0);
+  std::vector<int> front;
+  for (const auto& pair : self_intersecting_pairs(surface)) {
+    for (const int t : pair) {
+      for (const int v : surface.triangles[static_cast<std::size_t>(t)]) {
+        if (!near[static_cast<std::size_t>(v)])
+          near[static_cast<std::size_t>(v)] = 1, front.push_back(v);
+      }
+    }
+  }
+  for (int ring = 0; ring < 2; ++ring) {
+    std::vector<int> next;
+    for (const int v : front) {
+      for (const int u : rings.around[static_cast<std::size_t>(v)]) {
+        if (!near[static_cast<std::size_t>(u)])
+          near[static_cast<std::size_t>(u)] = 1, next.push_back(u);
+      }
+    }
+    front.swap(next);
+  }
+  return near;
+}
+
+// Where the cloth passes through itself after sewing, it is let go
+// through itself until it has come out: every few steps (a count costs
+// about a step), the particles near a crossing are freed of the
+// self-collision and the others held, until none cross.
+class Untangling {
+ public:
+  Untangling(const ClothModel& model, bool on) : model_(model), on_(on), rings_(model) {}
+
+  void check(int step, ClothSolver& solver, DrapeReport& report) const {
+    constexpr int kEverySteps = 5;
+    if (!on_ || report.self_collision_from_step >= 0 || step % kEverySteps != 0) return;
+    std::vector<char> free = near_crossings(model_, solver.state().positions, rings_);
+    const bool none = std::find(free.begin(), free.end(), 1) == free.end();
+    solver.set_self_collision_free(std::move(free));
+    if (none) report.self_collision_from_step = step;
+  }
+
+ private:
+  const ClothModel& model_;
+  bool on_;
+  ParticleRings rings_;
+};
+
+// Per-particle flags carried onto the merged cloth: a welded particle is
+// flagged when any of its members was.
+std::vector<char> merged_flags(const std::vector<char>& flags, const MergedCloth& merged) {
+  std::vector<char> out(static_cast<std::size_t>(merged.model.particle_count()), 0);
+  for (std::size_t p = 0; p < flags.size(); ++p) {
+    if (flags[p]) out[static_cast<std::size_t>(merged.new_index[p])] = 1;
+  }
+  return out;
 }
 
 void throw_if_unstable(const StepReport& step, const char* phase) {
@@ -273,6 +352,10 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   }
   SolverSettings sewing_solver = stepping;
   sewing_solver.seam_capture = settings.seam_capture;
+  // Sewn through itself: XPBD's seam springs close a seam within a substep
+  // or two, faster than any contact could follow, and pieces arranged
+  // around the body may have to pass one another to meet.
+  sewing_solver.self_collision_thickness = 0.0;
   Collider* colliders[] = {&collider, &floor};
   const SewingReport sewn = sew(model, sewing_fabrics, sewing_solver, sewing, colliders);
   throw_if_unstable(sewn.stop, "sewing");
@@ -287,21 +370,18 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   // Merging, then draping until at rest.
   const Clock::time_point settle_start = Clock::now();
   MergedCloth merged = merge_sewn_pieces(model);
-  {
-    std::vector<char> merged_on(static_cast<std::size_t>(merged.model.particle_count()), 0);
-    for (std::size_t p = 0; p < on_gathered_seam.size(); ++p) {
-      if (on_gathered_seam[p]) merged_on[static_cast<std::size_t>(merged.new_index[p])] = 1;
-    }
-    on_gathered_seam = std::move(merged_on);
-  }
+  on_gathered_seam = merged_flags(on_gathered_seam, merged);
   SolverSettings settle_settings = stepping;
   settle_settings.drag = settings.settle_drag;
   settle_settings.substeps = std::max(stepping.substeps, settings.settle_substeps);
   ClothSolver solver(merged.model, fabrics, settle_settings);
   solver.add_collider(collider);
   solver.add_collider(floor);
+  Untangling untangling(merged.model, settle_settings.self_collision_thickness > 0.0);
+  untangling.check(0, solver, report);
   for (int step = 1; step <= settings.max_settle_steps; ++step) {
     throw_if_unstable(solver.step(kLoadPhase), "settling");
+    untangling.check(step, solver, report);
     report.settle_steps = step;
     report.max_speed = max_speed(solver.state());
     progress("settling", step, 0.0, solver.state(), merged.model.triangles);

@@ -114,6 +114,11 @@ struct DrapeReport {
   double max_speed = 0.0;                     ///< m/s at the end
   std::int64_t collision_tests = 0;           ///< point–triangle tests, both phases
   std::int64_t collision_queries = 0;         ///< particle queries of the octree
+  /// The settling step from which the whole cloth was kept from passing
+  /// through itself (0: from the start; −1: never, as it still crossed
+  /// itself at the last check, or self-collision was off). Until then the
+  /// particles near its crossings were let through.
+  int self_collision_from_step = -1;
   bool used_pattern_placement = false;
   std::vector<BodyPart> piece_parts;  ///< each piece's body part, in the garment's order
   std::vector<GatheredSeam> gathered_seams;

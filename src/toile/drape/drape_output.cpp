@@ -160,6 +160,7 @@ nlohmann::json drape_report_json(const DrapeReport& r) {
           {"max_speed_m_per_s", r.max_speed},
           {"collision_tests", r.collision_tests},
           {"collision_queries", r.collision_queries},
+          {"self_collision_from_step", r.self_collision_from_step},
           {"used_pattern_placement", r.used_pattern_placement},
           {"piece_parts", parts},
           {"gathered_seams", gathered},

@@ -52,6 +52,8 @@ void validate_settings(const SolverSettings& s) {
   require(std::isfinite(s.seam_capture) && s.seam_capture >= 0.0,
           "seam capture distance must be ≥ 0 (m)");
   require(std::isfinite(s.max_speed) && s.max_speed > 0.0, "max speed must be positive (m/s)");
+  require(std::isfinite(s.self_collision_thickness) && s.self_collision_thickness >= 0.0,
+          "self-collision thickness must be ≥ 0 (m)");
 }
 
 }  // namespace
@@ -88,6 +90,28 @@ ContactParams cloth_contact(const ClothModel& model, const FabricsByPiece& fabri
   for (const int piece : model.piece) friction += fabrics.of_piece(piece).friction;
   return {fabrics.thickest() / 2.0,
           model.piece.empty() ? 0.0 : friction / static_cast<double>(model.piece.size())};
+}
+
+// The self-collider over the model's triangles; the particles of a seam
+// knot, and a slider's particle with its two, count as one point (they are
+// sewn into one, so their triangles meet there).
+SelfCollider make_self_collider(const ClothModel& model, double thickness, double friction) {
+  DisjointSets one_point(model.particle_count());
+  for (const Spring& s : model.springs) {
+    if (s.kind == SpringKind::kSeam) one_point.join(s.a, s.b);
+  }
+  for (const SeamPair& s : model.seams) one_point.join(s.a, s.b);
+  for (const SeamSlider& s : model.sliders) {
+    one_point.join(s.particle, s.a);
+    one_point.join(s.particle, s.b);
+  }
+  std::vector<int> labels(static_cast<std::size_t>(model.particle_count()));
+  for (int i = 0; i < model.particle_count(); ++i)
+    labels[static_cast<std::size_t>(i)] = one_point.find(i);
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(model.triangles.size());
+  for (const Triangle& t : model.triangles) triangles.push_back(t.v);
+  return SelfCollider(std::move(triangles), std::move(labels), thickness, friction);
 }
 
 }  // namespace
@@ -148,6 +172,10 @@ ClothSolver::ClothSolver(const ClothModel& model, const FabricsByPiece& fabrics,
   }
   sliders_hold_ = model.seams.empty();
   slider_alpha_tilde_ = 1.0 / (settings.seam_stiffness * h * h);
+  if (settings.self_collision_thickness > 0.0) {
+    self_collider_.emplace(
+        make_self_collider(model, settings.self_collision_thickness, contact_.friction));
+  }
   state_ = make_cloth_state(model, fabrics);
   last_good_ = state_;
   forces_.assign(state_.positions.size(), Eigen::Vector3d::Zero());
@@ -325,7 +353,11 @@ void ClothSolver::project_sliders() {
   }
 }
 
+// The cloth against itself first, then against the obstacles: no particle
+// ends a substep inside the body for the sake of the cloth's layers.
 void ClothSolver::collide() {
+  if (self_collider_)
+    self_collider_->resolve(state_.previous_positions, state_.positions, weights_);
   for (Collider* collider : colliders_) {
     collider->resolve(state_.previous_positions, state_.positions, weights_, contact_);
   }
@@ -351,6 +383,18 @@ StepReport ClothSolver::check_state() const {
             finite ? std::sqrt(speed2) : std::numeric_limits<double>::quiet_NaN()};
   }
   return {StepStatus::kOk, steps_, -1, 0.0};
+}
+
+void ClothSolver::set_self_collision_free(std::vector<char> free) {
+  if (free.size() != state_.positions.size()) {
+    throw InputError("the self-collision's free particles do not match the cloth");
+  }
+  if (self_collider_) self_collider_->set_free(std::move(free));
+}
+
+std::optional<SelfCollisionCounters> ClothSolver::self_collision_counters() const {
+  if (!self_collider_) return std::nullopt;
+  return self_collider_->counters();
 }
 
 double ClothSolver::kinetic_energy() const {

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "toile/collide/collider.hpp"
+#include "toile/collide/self_collider.hpp"
 #include "toile/sim/cloth_model.hpp"
 #include "toile/sim/cloth_state.hpp"
 #include "toile/sim/fabric_properties.hpp"
@@ -45,6 +46,10 @@ struct SolverSettings {
   /// 0: seams are springs only, as in the paper.
   double seam_capture = 0.0;
   double max_speed = 50.0;  ///< m/s; a faster or non-finite particle stops the run
+  /// m: the distance the cloth keeps from itself (SelfCollider), each
+  /// particle from every triangle it is not a corner of; 0: the cloth may
+  /// pass through itself.
+  double self_collision_thickness = 0.0;
 };
 
 /// What a step applies. The paper's sewing alternates the two phases below
@@ -130,6 +135,15 @@ class ClothSolver {
 
   int steps() const { return steps_; }
 
+  /// The self-collision's counters; nothing when the settings have none.
+  std::optional<SelfCollisionCounters> self_collision_counters() const;
+  /// Leaves particles free of the self-collision (SelfCollider::set_free):
+  /// it keeps a cloth from passing through itself, and so would keep one
+  /// that is through itself so; the caller frees the particles around the
+  /// crossings until the cloth has come out of them. Nothing without a
+  /// self-collision thickness.
+  void set_self_collision_free(std::vector<char> free);
+
  private:
   struct SolverSpring {
     int a, b;
@@ -171,6 +185,7 @@ class ClothSolver {
   double slider_alpha_tilde_ = 0.0;  // while sewing: a seam spring's compliance / h²
   std::vector<ConstraintTarget> constraints_;
   std::vector<Collider*> colliders_;
+  std::optional<SelfCollider> self_collider_;
   ClothState state_, last_good_;
   std::vector<double> weights_;          // inverse masses in this step: held points get 0
   std::vector<Eigen::Vector3d> forces_;  // explicit integrator: spring forces (N)
