@@ -163,8 +163,8 @@ int main(int argc, char** argv) {
           "in `../shared/data/bodies`, written by `make gallery` (`bench/gallery.cpp`). Each "
           "view is framed by its verdict (`docs/formats/drape-report.md`): green ok, red "
           "failed, grey not draped. Self-crossings: pairs of the draped cloth's triangles that "
-          "pass through each other (`quality.self_intersections`; not judged yet: the solver "
-          "has no cloth-cloth collision).\n\n";
+          "pass through each other (`quality.self_intersections`; not judged yet: the "
+          "self-collision is off by default, `--self-collision`).\n\n";
     int ok = 0, total = 0;
     std::ostringstream tables;
     for (const auto& [body_name, body] : bodies) {

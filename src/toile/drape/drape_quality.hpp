@@ -61,8 +61,8 @@ struct DrapeQuality {
   int degenerate_triangles = 0;       ///< 3D area under 1% of the rest area
   int folded_edges = 0;  ///< neighbours turned more than 150° onto each other (reported)
   /// Pairs of the cloth's triangles that pass through each other
-  /// (self_intersecting_pairs): reported, not yet judged, as the solver has
-  /// no cloth–cloth collision (issue 17).
+  /// (self_intersecting_pairs): reported, not yet judged, as the
+  /// self-collision is off by default and has no edge–edge test yet.
   int self_intersections = 0;
   double seam_gap_after_merge_mm = 0.0;
   std::string widest_seam_after_merge;  ///< the seam of that gap
