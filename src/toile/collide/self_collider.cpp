@@ -63,6 +63,10 @@ bool project(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Ve
   return true;
 }
 
+struct Box {
+  Eigen::Vector3d lo, hi;
+};
+
 Box triangle_box(std::span<const Eigen::Vector3d> x, const std::array<int, 3>& t, double grow) {
   const Eigen::Vector3d &a = x[t[0]], &b = x[t[1]], &c = x[t[2]];
   const Eigen::Vector3d g = Eigen::Vector3d::Constant(grow);
@@ -88,17 +92,19 @@ void TriangleHash::build(std::span<const Eigen::Vector3d> x,
   // Cells as large as a grown box is on average: each box spans one or two
   // cells along each axis.
   double extent = 0.0;
+  boxes_.clear();
   for (const auto& t : triangles) {
     const Box box = triangle_box(x, t, grow);
     extent += (box.hi - box.lo).maxCoeff();
+    boxes_.emplace_back(box.lo, box.hi);
   }
   cell_ = triangles.empty() ? 1.0 : extent / static_cast<double>(triangles.size());
   entries_.clear();
   for (std::size_t t = 0; t < triangles.size(); ++t) {
-    const Box box = triangle_box(x, triangles[t], grow);
-    for (int i = coord(box.lo.x()); i <= coord(box.hi.x()); ++i)
-      for (int j = coord(box.lo.y()); j <= coord(box.hi.y()); ++j)
-        for (int k = coord(box.lo.z()); k <= coord(box.hi.z()); ++k)
+    const auto& [lo, hi] = boxes_[t];
+    for (int i = coord(lo.x()); i <= coord(hi.x()); ++i)
+      for (int j = coord(lo.y()); j <= coord(hi.y()); ++j)
+        for (int k = coord(lo.z()); k <= coord(hi.z()); ++k)
           entries_.emplace_back(cell_hash(i, j, k), static_cast<int>(t));
   }
   const std::size_t slots = std::max<std::size_t>(2 * entries_.size(), 1);
@@ -201,7 +207,6 @@ bool SelfCollider::list_is_stale(std::span<const Eigen::Vector3d> x) const {
 // within the thickness by its end.
 void SelfCollider::build_pairs(std::span<const Eigen::Vector3d> x,
                                std::span<const Eigen::Vector3d> predicted) {
-  ++counters_.rebuilds;
   double move2 = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i)
     move2 = std::max(move2, (predicted[i] - x[i]).squaredNorm());
@@ -228,7 +233,6 @@ void SelfCollider::build_pairs(std::span<const Eigen::Vector3d> x,
                            }),
                pairs_.end());
   listed_at_.assign(x.begin(), x.end());
-  counters_.pairs_in_list = pairs_.size();
 }
 
 void SelfCollider::find_pairs(std::span<const Eigen::Vector3d> x, int p,
@@ -254,7 +258,6 @@ void SelfCollider::resolve(std::span<const Eigen::Vector3d> previous, std::span<
                            std::span<const double> w) {
   if (list_is_stale(x)) build_pairs(previous, x);
   for (Pair& pair : pairs_) {
-    ++counters_.pair_tests;
     const auto& t = triangles_[static_cast<std::size_t>(pair.triangle)];
     const std::size_t p = static_cast<std::size_t>(pair.particle);
     if (!free_.empty() && (free_[p] || free_[t[0]] || free_[t[1]] || free_[t[2]])) continue;
@@ -266,12 +269,12 @@ void SelfCollider::resolve(std::span<const Eigen::Vector3d> previous, std::span<
     }
     const double depth = thickness_ - pair.side * proj.distance;
     if (depth <= 0.0) continue;
-    const Eigen::Vector3d b = proj.weights.cwiseMax(0.0) / proj.weights.cwiseMax(0.0).sum();
+    const Eigen::Vector3d on_face = proj.weights.cwiseMax(0.0);
+    const Eigen::Vector3d b = on_face / on_face.sum();
     const double wp = w[p];
     const double weight =
         wp + b[0] * b[0] * w[t[0]] + b[1] * b[1] * w[t[1]] + b[2] * b[2] * w[t[2]];
     if (weight == 0.0) continue;
-    ++counters_.corrections;
     // Along the normal, to the thickness: C = side·(x_p − Σ bᵢ xᵢ)·n − h.
     const Eigen::Vector3d n = pair.side * proj.normal;
     const auto push = [&](const Eigen::Vector3d& delta) {  // δ of the particle against the face

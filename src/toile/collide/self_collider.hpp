@@ -31,17 +31,6 @@
 
 namespace toile {
 
-struct SelfCollisionCounters {
-  std::int64_t rebuilds = 0;      ///< times the pair list was built
-  std::int64_t pair_tests = 0;    ///< point–triangle pairs evaluated in substeps
-  std::int64_t corrections = 0;   ///< pushes applied
-  std::size_t pairs_in_list = 0;  ///< pairs in the current list
-};
-
-struct Box {
-  Eigen::Vector3d lo, hi;
-};
-
 /// Triangles by the cells of a uniform grid their boxes overlap, the cells
 /// hashed into a table (Teschner et al. 2003, "Optimized spatial hashing
 /// for collision detection of deformable objects"): a counting sort into
@@ -60,7 +49,8 @@ class TriangleHash {
   int coord(double v) const;
 
   double cell_ = 1.0;
-  std::vector<std::pair<std::uint64_t, int>> entries_;  // (slot, triangle)
+  std::vector<std::pair<std::uint64_t, int>> entries_;              // (slot, triangle)
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes_;  // grown, per triangle
   std::vector<std::size_t> start_;  // members_ of slot s: [start_[s], start_[s+1])
   std::vector<int> members_;
 };
@@ -91,9 +81,6 @@ class SelfCollider {
   /// there: held, it would stay through itself.
   void set_free(std::vector<char> free);
 
-  double thickness() const { return thickness_; }
-  const SelfCollisionCounters& counters() const { return counters_; }
-
  private:
   struct Pair {
     int particle;
@@ -122,7 +109,6 @@ class SelfCollider {
   std::vector<Pair> pairs_;  // sorted by particle, then triangle
   std::vector<char> free_;
   std::vector<Eigen::Vector3d> listed_at_;  // positions when pairs_ was built
-  SelfCollisionCounters counters_;
 };
 
 }  // namespace toile

@@ -137,72 +137,61 @@ void note_open_seams(const ClothModel& model, const Garment& garment, double tol
   }
 }
 
-// Each particle's neighbours over the cloth's triangles.
-struct ParticleRings {
-  explicit ParticleRings(const ClothModel& model)
-      : around(static_cast<std::size_t>(model.particle_count())) {
-    for (const Triangle& t : model.triangles) {
-      for (const int a : t.v) {
-        for (const int b : t.v) {
-          if (a != b) around[static_cast<std::size_t>(a)].push_back(b);
+// Where the cloth passes through itself after sewing, it is let go
+// through itself until it has come out: every few steps (a count costs
+// about a step), the particles of its crossing triangles and of the two
+// rings around them are freed of the self-collision and the others held,
+// until none cross.
+class Untangling {
+ public:
+  Untangling(const ClothModel& model, bool on)
+      : on_(on), surface_(cloth_surface(model)), around_(surface_.positions.size()) {
+    for (const auto& t : surface_.triangles) {
+      for (const int a : t) {
+        for (const int b : t) {
+          if (a != b) around_[static_cast<std::size_t>(a)].push_back(b);
         }
       }
     }
   }
-  std::vector<std::vector<int>> around;
-};
 
-// The particles of the cloth's crossing triangles and of the two rings
-// around them (1 each).
-std::vector<char> near_crossings(const ClothModel& model,
-                                 const std::vector<Eigen::Vector3d>& positions,
-                                 const ParticleRings& rings) {
-  TriangleMesh surface = cloth_surface(model);
-  for (std::size_t i = 0; i < positions.size(); ++i) surface.positions[i] = positions[i];
-  std::vector<char> near(positions.size(), 0);
-  std::vector<int> front;
-  for (const auto& pair : self_intersecting_pairs(surface)) {
-    for (const int t : pair) {
-      for (const int v : surface.triangles[static_cast<std::size_t>(t)]) {
-        if (!near[static_cast<std::size_t>(v)])
-          near[static_cast<std::size_t>(v)] = 1, front.push_back(v);
-      }
-    }
-  }
-  for (int ring = 0; ring < 2; ++ring) {
-    std::vector<int> next;
-    for (const int v : front) {
-      for (const int u : rings.around[static_cast<std::size_t>(v)]) {
-        if (!near[static_cast<std::size_t>(u)])
-          near[static_cast<std::size_t>(u)] = 1, next.push_back(u);
-      }
-    }
-    front.swap(next);
-  }
-  return near;
-}
-
-// Where the cloth passes through itself after sewing, it is let go
-// through itself until it has come out: every few steps (a count costs
-// about a step), the particles near a crossing are freed of the
-// self-collision and the others held, until none cross.
-class Untangling {
- public:
-  Untangling(const ClothModel& model, bool on) : model_(model), on_(on), rings_(model) {}
-
-  void check(int step, ClothSolver& solver, DrapeReport& report) const {
+  void check(int step, ClothSolver& solver, DrapeReport& report) {
     constexpr int kEverySteps = 5;
     if (!on_ || report.self_collision_from_step >= 0 || step % kEverySteps != 0) return;
-    std::vector<char> free = near_crossings(model_, solver.state().positions, rings_);
+    surface_.positions = solver.state().positions;
+    std::vector<char> free = near_crossings();
     const bool none = std::find(free.begin(), free.end(), 1) == free.end();
     solver.set_self_collision_free(std::move(free));
     if (none) report.self_collision_from_step = step;
   }
 
  private:
-  const ClothModel& model_;
+  std::vector<char> near_crossings() const {
+    std::vector<char> near(surface_.positions.size(), 0);
+    std::vector<int> front;
+    const auto mark = [&](int v, std::vector<int>& into) {
+      if (near[static_cast<std::size_t>(v)]) return;
+      near[static_cast<std::size_t>(v)] = 1;
+      into.push_back(v);
+    };
+    for (const auto& pair : self_intersecting_pairs(surface_)) {
+      for (const int t : pair) {
+        for (const int v : surface_.triangles[static_cast<std::size_t>(t)]) mark(v, front);
+      }
+    }
+    for (int ring = 0; ring < 2; ++ring) {
+      std::vector<int> next;
+      for (const int v : front) {
+        for (const int u : around_[static_cast<std::size_t>(v)]) mark(u, next);
+      }
+      front.swap(next);
+    }
+    return near;
+  }
+
   bool on_;
-  ParticleRings rings_;
+  TriangleMesh surface_;                  // the cloth's triangles, at the last check
+  std::vector<std::vector<int>> around_;  // each particle's neighbours over them
 };
 
 // Per-particle flags carried onto the merged cloth: a welded particle is

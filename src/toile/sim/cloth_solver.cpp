@@ -93,13 +93,11 @@ ContactParams cloth_contact(const ClothModel& model, const FabricsByPiece& fabri
 }
 
 // The self-collider over the model's triangles; the particles of a seam
-// knot, and a slider's particle with its two, count as one point (they are
-// sewn into one, so their triangles meet there).
-SelfCollider make_self_collider(const ClothModel& model, double thickness, double friction) {
-  DisjointSets one_point(model.particle_count());
-  for (const Spring& s : model.springs) {
-    if (s.kind == SpringKind::kSeam) one_point.join(s.a, s.b);
-  }
+// knot (`one_point` joins them), its seam pairs, and a slider's particle
+// with its two, count as one point (they are sewn into one, so their
+// triangles meet there).
+SelfCollider make_self_collider(const ClothModel& model, DisjointSets& one_point, double thickness,
+                                double friction) {
   for (const SeamPair& s : model.seams) one_point.join(s.a, s.b);
   for (const SeamSlider& s : model.sliders) {
     one_point.join(s.particle, s.a);
@@ -174,7 +172,7 @@ ClothSolver::ClothSolver(const ClothModel& model, const FabricsByPiece& fabrics,
   slider_alpha_tilde_ = 1.0 / (settings.seam_stiffness * h * h);
   if (settings.self_collision_thickness > 0.0) {
     self_collider_.emplace(
-        make_self_collider(model, settings.self_collision_thickness, contact_.friction));
+        make_self_collider(model, knots, settings.self_collision_thickness, contact_.friction));
   }
   state_ = make_cloth_state(model, fabrics);
   last_good_ = state_;
@@ -386,15 +384,7 @@ StepReport ClothSolver::check_state() const {
 }
 
 void ClothSolver::set_self_collision_free(std::vector<char> free) {
-  if (free.size() != state_.positions.size()) {
-    throw InputError("the self-collision's free particles do not match the cloth");
-  }
   if (self_collider_) self_collider_->set_free(std::move(free));
-}
-
-std::optional<SelfCollisionCounters> ClothSolver::self_collision_counters() const {
-  if (!self_collider_) return std::nullopt;
-  return self_collider_->counters();
 }
 
 double ClothSolver::kinetic_energy() const {

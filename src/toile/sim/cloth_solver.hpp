@@ -135,8 +135,6 @@ class ClothSolver {
 
   int steps() const { return steps_; }
 
-  /// The self-collision's counters; nothing when the settings have none.
-  std::optional<SelfCollisionCounters> self_collision_counters() const;
   /// Leaves particles free of the self-collision (SelfCollider::set_free):
   /// it keeps a cloth from passing through itself, and so would keep one
   /// that is through itself so; the caller frees the particles around the
