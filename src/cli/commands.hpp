@@ -78,8 +78,11 @@ struct DrapeJob {
   std::string body, avatar, landmarks;  ///< no body file: the avatar (default size)
   ImportOptions import_options;
   Facing facing = Facing::kAuto;
-  std::string pattern, garment, fabric;    ///< no pattern: the built-in sample `garment`
-  std::vector<std::string> piece_fabrics;  ///< PIECE=FABRIC: a piece's own fabric
+  std::string pattern, garment, fabric;  ///< no pattern: the built-in sample `garment`
+  /// FILE[:GARMENT][@FABRIC], inner first: the layered form (no --pattern).
+  std::vector<std::string> layers;
+  /// PIECE=FABRIC (LAYER.PIECE=FABRIC with layers): a piece's own fabric.
+  std::vector<std::string> piece_fabrics;
   std::string catalog;  ///< for style:/fabric: references; empty: the default catalog
   double grid_cm = 2.0;
   PlacementMode placement = PlacementMode::kPattern;

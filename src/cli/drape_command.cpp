@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 
 #include <opencv2/imgproc.hpp>
@@ -21,6 +22,7 @@
 #include "toile/avatar/avatar.hpp"
 #include "toile/drape/drape_output.hpp"
 #include "toile/drape/fit_map.hpp"
+#include "toile/drape/layers.hpp"
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
 #include "toile/image/image_io.hpp"
@@ -62,22 +64,27 @@ void draw_fit_map_legend(cv::Mat& bgr) {
 }
 
 // Front, back, left, right and three-quarter views of the dressed body; as
-// a fit map, the garment coloured by its strain, with a legend.
-void write_renders(const fs::path& dir, const DrapeBody& body, const ClothModel& cloth, int size,
-                   bool fit_map, std::FILE* messages) {
+// a fit map, each garment coloured by its strain, with a legend.
+void write_renders(const fs::path& dir, const DrapeBody& body,
+                   const std::vector<const ClothModel*>& cloths, int size, bool fit_map,
+                   std::FILE* messages) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw OutputError("cannot create " + dir.string() + ": " + ec.message());
   const NamedMesh body_named = body_mesh(body);
-  std::vector<int> particle_of_vertex;
-  const NamedMesh garment_named = garment_mesh(cloth, &particle_of_vertex);
   render::Scene scene;
-  scene.meshes = {scene_mesh(body_named), scene_mesh(garment_named)};
-  if (fit_map) {
-    paint_fit_map(scene.meshes[1], particle_strain(cloth), particle_of_vertex);
-  }
+  scene.meshes = {scene_mesh(body_named)};
   Eigen::AlignedBox3d box = mesh_bounds(body_named.mesh);
-  box.extend(mesh_bounds(garment_named.mesh));
+  const std::vector<NamedMesh> garments = garment_meshes(cloths);
+  for (std::size_t i = 0; i < garments.size(); ++i) {
+    scene.meshes.push_back(scene_mesh(garments[i]));
+    box.extend(mesh_bounds(garments[i].mesh));
+    if (fit_map) {
+      std::vector<int> particle_of_vertex;
+      garment_mesh(*cloths[i], &particle_of_vertex);
+      paint_fit_map(scene.meshes.back(), particle_strain(*cloths[i]), particle_of_vertex);
+    }
+  }
   render::OffscreenRenderer renderer;
   renderer.set_scene(scene);
   for (const render::View view : render::all_views) {
@@ -94,11 +101,45 @@ void write_renders(const fs::path& dir, const DrapeBody& body, const ClothModel&
   }
 }
 
+// One garment of the run as the command line names it: --pattern,
+// --garment and --fabric, or one --layer.
+struct LayerSpec {
+  std::string pattern;  ///< empty: a built-in sample
+  std::string garment, fabric;
+};
+
+// --layer FILE[:GARMENT][@FABRIC]: FILE a pattern file or style:NAME, or
+// `sample` for the built-in samples (GARMENT then names one). A FILE that
+// exists is taken whole, so a file name may hold ':' or '@'.
+LayerSpec parse_layer(const std::string& text) {
+  if (fs::exists(text)) return {text, "", ""};
+  LayerSpec spec;
+  std::string rest = text;
+  if (const std::size_t at = rest.rfind('@'); at != std::string::npos) {
+    spec.fabric = rest.substr(at + 1);
+    rest.resize(at);
+  }
+  const std::size_t colon = rest.rfind(':');
+  const bool style_name_only = rest.starts_with("style:") && colon == 5;
+  if (colon != std::string::npos && !style_name_only && !fs::exists(rest)) {
+    spec.garment = rest.substr(colon + 1);
+    rest.resize(colon);
+  }
+  if (rest == "sample") rest.clear();
+  if ((rest.empty() && spec.garment.empty()) ||
+      (text.find('@') != std::string::npos && spec.fabric.empty())) {
+    throw UsageError("--layer: expected FILE[:GARMENT][@FABRIC] or sample:NAME[@FABRIC], got '" +
+                     text + "'");
+  }
+  spec.pattern = rest;
+  return spec;
+}
+
 // The garment to drape: by name from a pattern file (the first without a
 // name), or a built-in sample drafted to the body's measurements.
-Garment choose_garment(const DrapeJob& job, CatalogRefs& refs, const DrapeBody& body,
+Garment choose_garment(const LayerSpec& spec, CatalogRefs& refs, const DrapeBody& body,
                        std::vector<std::string>& notes) {
-  if (job.pattern.empty()) {
+  if (spec.pattern.empty()) {
     const Measurements m = body_measurements(body);
     char line[200];
     std::snprintf(line, sizeof line,
@@ -106,22 +147,79 @@ Garment choose_garment(const DrapeJob& job, CatalogRefs& refs, const DrapeBody& 
                   m.waist, m.hip);
     notes.push_back(line);
     return make_sample_garment(
-        job.garment.empty() ? std::string(kDefaultDrapeGarment) : job.garment, m);
+        spec.garment.empty() ? std::string(kDefaultDrapeGarment) : spec.garment, m);
   }
-  PatternFile file = load_pattern_file(refs.file(job.pattern, catalog::Kind::kStyle));
+  PatternFile file = load_pattern_file(refs.file(spec.pattern, catalog::Kind::kStyle));
   std::vector<Garment>& garments = file.pattern.garments;
-  if (job.garment.empty()) {
+  if (spec.garment.empty()) {
     if (garments.size() > 1) {
-      notes.push_back(job.pattern + " has " + std::to_string(garments.size()) +
+      notes.push_back(spec.pattern + " has " + std::to_string(garments.size()) +
                       " garments; draped the first, '" + garments[0].name +
                       "' (pick one with --garment)");
     }
     return garments.at(0);
   }
   for (Garment& g : garments) {
-    if (g.name == job.garment) return g;
+    if (g.name == spec.garment) return g;
   }
-  throw InputError(job.pattern + ": no garment named '" + job.garment + "'");
+  throw InputError(spec.pattern + ": no garment named '" + spec.garment + "'");
+}
+
+// A garment of the run, chosen, with its fabrics.
+struct WornLayer {
+  Garment garment;
+  std::string fabric;
+  std::map<std::string, std::string> piece_fabric_names;
+  DrapeSettings settings;
+};
+
+// --piece-fabric's PIECE=FABRIC, or LAYER.PIECE=FABRIC with layers (LAYER
+// a layer's number, 1 the innermost, or its garment's name), onto the
+// layers' settings.
+void assign_piece_fabrics(const std::vector<std::string>& assignments, bool layered,
+                          CatalogRefs& refs, std::vector<WornLayer>& layers) {
+  for (const std::string& assignment : assignments) {
+    const std::size_t eq = assignment.find('=');
+    if (eq == 0 || eq == std::string::npos || eq + 1 == assignment.size()) {
+      throw UsageError(std::string("--piece-fabric: expected ") +
+                       (layered ? "LAYER.PIECE" : "PIECE") + "=FABRIC, got '" + assignment + "'");
+    }
+    std::string piece = assignment.substr(0, eq);
+    const std::string name = assignment.substr(eq + 1);
+    WornLayer* layer = &layers.front();
+    if (layered) {
+      const std::size_t dot = piece.find('.');
+      if (dot == 0 || dot == std::string::npos || dot + 1 == piece.size()) {
+        throw UsageError("--piece-fabric: with --layer, expected LAYER.PIECE=FABRIC, got '" +
+                         assignment + "'");
+      }
+      const std::string which = piece.substr(0, dot);
+      piece = piece.substr(dot + 1);
+      const auto named = std::find_if(layers.begin(), layers.end(),
+                                      [&](const WornLayer& l) { return l.garment.name == which; });
+      const bool number = !which.empty() && std::all_of(which.begin(), which.end(), ::isdigit);
+      const std::size_t index = number ? std::stoul(which) : 0;
+      if (named != layers.end()) {
+        layer = &*named;
+      } else if (number && index >= 1 && index <= layers.size()) {
+        layer = &layers[index - 1];
+      } else {
+        throw UsageError("--piece-fabric: no layer '" + which + "' (a number from 1 to " +
+                         std::to_string(layers.size()) + ", or a layer's garment name)");
+      }
+    }
+    layer->settings.piece_fabrics[piece] = refs.drape_fabric(name);
+    layer->piece_fabric_names[piece] = name;
+  }
+}
+
+// The report of one garment, with what the command line chose for it.
+nlohmann::json layer_report_json(const WornLayer& layer, const DrapeReport& report) {
+  nlohmann::json j = drape_report_json(report);
+  j["garment"] = layer.garment.name;
+  j["fabric"] = layer.fabric;
+  if (!layer.piece_fabric_names.empty()) j["piece_fabrics"] = layer.piece_fabric_names;
+  return j;
 }
 
 // A progress line on a terminal, redrawn at most ten times a second.
@@ -153,9 +251,74 @@ class ProgressLine {
 
 }  // namespace
 
+namespace {
+
+// The run's garments: its --layer options, inner first, or the one of
+// --pattern, --garment and --fabric; each with its fabric and settings.
+std::vector<WornLayer> choose_layers(const DrapeJob& job, const DrapeSettings& settings,
+                                     CatalogRefs& refs, const DrapeBody& body,
+                                     std::vector<std::string>& notes) {
+  std::vector<LayerSpec> specs;
+  for (const std::string& text : job.layers) specs.push_back(parse_layer(text));
+  if (specs.empty()) specs.push_back({job.pattern, job.garment, job.fabric});
+  std::vector<WornLayer> layers;
+  for (const LayerSpec& spec : specs) {
+    WornLayer layer;
+    layer.garment = choose_garment(spec, refs, body, notes);
+    layer.fabric = !spec.fabric.empty()            ? spec.fabric
+                   : !layer.garment.fabric.empty() ? layer.garment.fabric
+                                                   : std::string("cotton_shirting");
+    layer.settings = settings;
+    layer.settings.fabric = refs.drape_fabric(layer.fabric);
+    layers.push_back(std::move(layer));
+  }
+  assign_piece_fabrics(job.piece_fabrics, !job.layers.empty(), refs, layers);
+  return layers;
+}
+
+void print_summary(const std::vector<WornLayer>& layers, const std::vector<DrapeResult>& results,
+                   const DrapeBody& body, std::FILE* messages) {
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const DrapeReport& report = results[i].report;
+    const std::string layer =
+        results.size() > 1 ? "layer " + std::to_string(i + 1) + ": " : std::string();
+    for (const std::string& n : report.notes) {
+      std::fprintf(messages, "note: %s%s\n", layer.c_str(), n.c_str());
+    }
+    std::fprintf(
+        messages,
+        "%sdraped %s on %s: %d particles, %d body triangles, %.2f s (sewing %.2f s, settling %.2f "
+        "s), seam gap %.2f mm, %d particles inside the body, strain p99 %.3f; verdict %s\n",
+        layer.c_str(), layers[i].garment.name.c_str(), body.source.c_str(), report.particles,
+        report.body_triangles, report.seconds_total, report.seconds_sewing, report.seconds_settle,
+        report.seam_gap_max_mm, report.penetrating_particles, report.strain_p99,
+        std::string(verdict_name(report)).c_str());
+    if (i > 0) {
+      std::fprintf(
+          messages, "%s%d pairs of triangles cross the layers beneath, %d particles under them\n",
+          layer.c_str(), report.crossings_with_layers_below, report.particles_under_layers_below);
+    }
+    if (report.quality.self_intersections > 0) {
+      std::fprintf(messages,
+                   "note: %s%d pairs of the garment's triangles pass through each other (reported, "
+                   "not judged; --self-collision keeps a cloth that has come free of itself "
+                   "so)\n",
+                   layer.c_str(), report.quality.self_intersections);
+    }
+  }
+}
+
+}  // namespace
+
 int run_drape(const DrapeJob& job) {
   if (!job.body.empty() && !job.avatar.empty()) {
     throw UsageError("give either --body or --avatar, not both");
+  }
+  if (!job.layers.empty() &&
+      (!job.pattern.empty() || !job.garment.empty() || !job.fabric.empty())) {
+    throw UsageError(
+        "give either --layer (FILE[:GARMENT][@FABRIC], repeated) or --pattern, --garment and "
+        "--fabric, not both");
   }
   const bool to_stdout = refuse_two_standard_outputs(
       {{"-o", &job.glb}, {"--obj", &job.obj}, {"--report", &job.report}});
@@ -181,75 +344,72 @@ int run_drape(const DrapeJob& job) {
                       job.facing);
   std::vector<std::string> notes;
   CatalogRefs refs(job.catalog);
-  const Garment garment = choose_garment(job, refs, body, notes);
-  const std::string fabric = !job.fabric.empty()       ? job.fabric
-                             : !garment.fabric.empty() ? garment.fabric
-                                                       : std::string("cotton_shirting");
-  settings.fabric = refs.drape_fabric(fabric);
-  std::map<std::string, std::string> piece_fabric_names;
-  for (const std::string& assignment : job.piece_fabrics) {
-    const std::size_t eq = assignment.find('=');
-    if (eq == 0 || eq == std::string::npos || eq + 1 == assignment.size()) {
-      throw UsageError("--piece-fabric: expected PIECE=FABRIC, got '" + assignment + "'");
-    }
-    const std::string piece = assignment.substr(0, eq), name = assignment.substr(eq + 1);
-    settings.piece_fabrics[piece] = refs.drape_fabric(name);
-    piece_fabric_names[piece] = name;
-  }
+  const std::vector<WornLayer> layers = choose_layers(job, settings, refs, body, notes);
 
-  DrapeResult result;
+  std::vector<DrapeResult> results;
   {
     ProgressLine line(!job.quiet);
-    settings.on_progress = [&](const DrapeProgress& p) { line.update(p); };
-    result = drape(garment, body, settings);
+    std::vector<GarmentLayer> garments;
+    for (const WornLayer& layer : layers) {
+      garments.push_back({layer.garment, layer.settings});
+      garments.back().settings.on_progress = [&](const DrapeProgress& p) { line.update(p); };
+    }
+    results = drape_layers(garments, body);
   }
-  DrapeReport& report = result.report;
-  report.notes.insert(report.notes.begin(), notes.begin(), notes.end());
+  results.front().report.notes.insert(results.front().report.notes.begin(), notes.begin(),
+                                      notes.end());
+  std::vector<const ClothModel*> cloths;
+  for (const DrapeResult& r : results) cloths.push_back(&r.cloth);
 
-  if (!job.glb.empty()) write_drape_glb(output_path(job.glb), body, result.cloth);
-  if (!job.obj.empty()) write_drape_obj(output_path(job.obj), body, result.cloth);
+  if (!job.glb.empty()) write_drape_glb(output_path(job.glb), body, cloths);
+  if (!job.obj.empty()) write_drape_obj(output_path(job.obj), body, cloths);
   if (!job.renders.empty())
-    write_renders(job.renders, body, result.cloth, job.render_size, false, messages);
+    write_renders(job.renders, body, cloths, job.render_size, false, messages);
   if (!job.fit_map.empty())
-    write_renders(job.fit_map, body, result.cloth, job.render_size, true, messages);
+    write_renders(job.fit_map, body, cloths, job.render_size, true, messages);
+  const bool failed = std::any_of(results.begin(), results.end(), [](const DrapeResult& r) {
+    return r.report.verdict && !r.report.verdict->ok;
+  });
   if (!job.report.empty()) {
-    nlohmann::json j = drape_report_json(report);
-    j["garment"] = garment.name;
+    nlohmann::json j;
+    if (job.layers.empty()) {
+      j = layer_report_json(layers.front(), results.front().report);
+    } else {
+      j["verdict"] = failed ? "failed" : verdict_name(results.back().report);
+      j["layers"] = nlohmann::json::array();
+      double seconds = 0.0;
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        j["layers"].push_back(layer_report_json(layers[i], results[i].report));
+        seconds += results[i].report.seconds_total;
+      }
+      j["seconds_total"] = seconds;
+    }
     j["body"] = body.source;
-    j["fabric"] = fabric;
-    if (!piece_fabric_names.empty()) j["piece_fabrics"] = piece_fabric_names;
     j["grid_cm"] = job.grid_cm;
     write_file_atomically(output_path(job.report), j.dump(2) + "\n");
   }
   if (messages != nullptr) {
-    for (const std::string& n : report.notes) std::fprintf(messages, "note: %s\n", n.c_str());
-    std::fprintf(
-        messages,
-        "draped %s on %s: %d particles, %d body triangles, %.2f s (sewing %.2f s, settling %.2f "
-        "s), seam gap %.2f mm, %d particles inside the body, strain p99 %.3f; verdict %s\n",
-        garment.name.c_str(), body.source.c_str(), report.particles, report.body_triangles,
-        report.seconds_total, report.seconds_sewing, report.seconds_settle, report.seam_gap_max_mm,
-        report.penetrating_particles, report.strain_p99, std::string(verdict_name(report)).c_str());
-    if (report.quality.self_intersections > 0) {
-      std::fprintf(messages,
-                   "note: %d pairs of the garment's triangles pass through each other (reported, "
-                   "not judged; --self-collision keeps a cloth that has come free of itself "
-                   "so)\n",
-                   report.quality.self_intersections);
-    }
+    print_summary(layers, results, body, messages);
     for (const std::string* out : {&job.glb, &job.obj, &job.report}) {
       if (!out->empty() && *out != "-") std::fprintf(messages, "wrote %s\n", out->c_str());
     }
   }
-  if (!report.sewn && job.stop_after == DrapeStage::kSewn) {
+  const DrapeReport& last = results.back().report;
+  if (!last.sewn && job.stop_after == DrapeStage::kSewn) {
     std::fprintf(stderr, "toile: the seams did not close (largest gap %.2f mm)\n",
-                 report.seam_gap_max_mm);
+                 last.seam_gap_max_mm);
     return kExitQualityFailed;
   }
-  if (report.verdict && !report.verdict->ok) {
+  if (failed) {
     std::fprintf(stderr, "toile: the drape failed its quality checks:\n");
-    for (const std::string& why : report.verdict->reasons) {
-      std::fprintf(stderr, "toile:   %s\n", why.c_str());
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const DrapeReport& r = results[i].report;
+      if (!r.verdict || r.verdict->ok) continue;
+      const std::string layer =
+          results.size() > 1 ? "layer " + std::to_string(i + 1) + ": " : std::string();
+      for (const std::string& why : r.verdict->reasons) {
+        std::fprintf(stderr, "toile:   %s%s\n", layer.c_str(), why.c_str());
+      }
     }
     return kExitQualityFailed;
   }
@@ -294,9 +454,14 @@ Runner add_drape_command(CLI::App& app) {
   cmd->add_option("--fabric", job->fabric,
                   "Fabric preset, or fabric:NAME from the catalog (the garment's, or "
                   "cotton_shirting)");
+  cmd->add_option("--layer", job->layers,
+                  "A garment worn over the ones before, FILE[:GARMENT][@FABRIC] (FILE a pattern "
+                  "file or style:NAME; sample:NAME a built-in sample), repeatable, inner first; "
+                  "in place of --pattern, --garment and --fabric");
   cmd->add_option("--piece-fabric", job->piece_fabrics,
-                  "A piece's own fabric, PIECE=FABRIC (a preset or fabric:NAME), repeatable; the "
-                  "other pieces wear --fabric");
+                  "A piece's own fabric, PIECE=FABRIC (a preset or fabric:NAME; with --layer "
+                  "LAYER.PIECE=FABRIC, LAYER a number from 1, the innermost, or a garment's "
+                  "name), repeatable; the other pieces wear their garment's fabric");
   add_catalog_option(*cmd, job->catalog);
   cmd->add_option("--grid", job->grid_cm, "Particle spacing (cm)")
       ->check(finite_range(0.25, 10.0))

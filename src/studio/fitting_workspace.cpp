@@ -428,10 +428,10 @@ void FittingWorkspace::export_obj(const fs::path& file) {
 
 void FittingWorkspace::export_mesh(const fs::path& file, const QString& what,
                                    void (*write)(const fs::path&, const DrapeBody&,
-                                                 const ClothModel&)) {
+                                                 const std::vector<const ClothModel*>&)) {
   if (!need_result(what)) return;
   try {
-    write(file, *body_, result_->cloth);
+    write(file, *body_, {&result_->cloth});
     emit status(tr("Wrote %1").arg(to_qstring(file)));
   } catch (const std::exception& e) {
     emit error(what, QString::fromUtf8(e.what()));

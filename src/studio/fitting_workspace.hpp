@@ -124,7 +124,7 @@ class FittingWorkspace : public QWidget {
   bool need_result(const QString& what);
   void export_mesh(const std::filesystem::path& file, const QString& what,
                    void (*write)(const std::filesystem::path&, const DrapeBody&,
-                                 const ClothModel&));
+                                 const std::vector<const ClothModel*>&));
 
   FittingView* view_ = nullptr;
   void refresh_pieces();

@@ -280,6 +280,19 @@ TEST(Cli, DrapeRefusesBadBodiesAndPatternsAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_EQ(run("drape --avatar women-99 -o " + out).code, 1);
   EXPECT_EQ(run("drape --body a.obj --avatar women-38").code, 2);
+  // Layers: not with --pattern; FILE[:GARMENT][@FABRIC]; LAYER.PIECE=FABRIC.
+  EXPECT_EQ(run("drape --layer sample:tshirt --garment tshirt -o " + out).code, 2);
+  EXPECT_EQ(run("drape --layer sample:tshirt@ -o " + out).code, 2);
+  const Outcome bare_piece = run(
+      "drape --layer sample:tshirt --layer sample:straight_skirt --piece-fabric front=denim -o " +
+      out);
+  EXPECT_EQ(bare_piece.code, 2);
+  EXPECT_NE(bare_piece.output.find("LAYER.PIECE=FABRIC"), std::string::npos) << bare_piece.output;
+  const Outcome no_layer =
+      run("drape --layer sample:tshirt --piece-fabric 2.front=denim -o " + out);
+  EXPECT_EQ(no_layer.code, 2);
+  EXPECT_NE(no_layer.output.find("no layer '2'"), std::string::npos) << no_layer.output;
+  EXPECT_EQ(run("drape --layer sample:no_such_sample -o " + out).code, 1);
   // An output named for another format: a glTF written as a PNG opens in
   // nothing. Refused before any work, naming what to use instead.
   const std::string png = (dir.path() / "drape.png").string();

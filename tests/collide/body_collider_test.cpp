@@ -150,6 +150,53 @@ TEST(BodyCollider, FixedParticlesAndBadSettings) {
   EXPECT_THROW(BodyCollider{broken}, InputError);
 }
 
+// An open sheet facing +y: the square |x|, |z| ≤ 0.5 at y = 0, of 3×3
+// quads, so it has inner edges and vertices as well as a boundary.
+TriangleMesh open_sheet() {
+  TriangleMesh sheet;
+  for (int j = 0; j <= 3; ++j) {
+    for (int i = 0; i <= 3; ++i) sheet.positions.emplace_back(-0.5 + i / 3.0, 0.0, -0.5 + j / 3.0);
+  }
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      const int a = 4 * j + i, b = a + 1, c = a + 4, d = a + 5;
+      sheet.triangles.push_back({a, c, d});  // counter-clockwise seen from +y
+      sheet.triangles.push_back({a, d, b});
+    }
+  }
+  return sheet;
+}
+
+TEST(BodyCollider, OpenSheetIsInsideOnlyUnderItsFaces) {
+  BodyColliderSettings deep = frictionless();
+  deep.inside_search = 0.1;
+  BodyCollider sheet(open_sheet(), deep);
+  // Under the sheet, nearest an inner face, edge or vertex: inside.
+  EXPECT_NEAR(sheet.signed_distance(V(0.1, -0.03, 0.05), 0.2), -0.03, 1e-12);
+  EXPECT_NEAR(sheet.signed_distance(V(1.0 / 6.0, -0.02, 1.0 / 6.0), 0.2), -0.02, 1e-12);
+  EXPECT_NEAR(sheet.signed_distance(V(0.0, 0.04, 0.0), 0.2), 0.04, 1e-12);
+  // Past the edge, below it (a leg under a shirt's hem): outside, although
+  // the edge's pseudonormal points away from it.
+  EXPECT_NEAR(sheet.signed_distance(V(0.6, -0.05, 0.0), 0.2), std::hypot(0.1, 0.05), 1e-12);
+  EXPECT_NEAR(sheet.signed_distance(V(0.5, -0.05, 0.0), 0.2), 0.05, 1e-12);
+  EXPECT_NEAR(sheet.signed_distance(V(0.55, -0.05, 0.55), 0.2), std::sqrt(3 * 0.05 * 0.05), 1e-12);
+  // A particle under the sheet goes out through its nearest face; one below
+  // the boundary stays where it is.
+  EXPECT_TRUE(resolve_one(sheet, V(0.1, -0.03, 0.05), V(0.1, -0.03, 0.05), {0.005, 0.0})
+                  .isApprox(V(0.1, 0.005, 0.05), 1e-14));
+  EXPECT_EQ(resolve_one(sheet, V(0.6, -0.05, 0.0), V(0.6, -0.05, 0.0), {0.005, 0.0}),
+            V(0.6, -0.05, 0.0));
+  // From above, through the sheet: stopped at the offset, as on a body.
+  EXPECT_TRUE(resolve_one(sheet, V(0.2, 0.05, 0.2), V(0.2, -0.05, 0.2), {0.005, 0.0})
+                  .isApprox(V(0.2, 0.005, 0.2), 1e-14));
+  // Beside the boundary within the offset: pushed away from the edge, not
+  // drawn round it to the top.
+  const V beside = resolve_one(sheet, V(0.502, -0.001, 0.0), V(0.502, -0.001, 0.0), {0.005, 0.0});
+  EXPECT_NEAR((beside - V(0.5, 0.0, 0.0)).norm(), 0.005, 1e-12);
+  EXPECT_GT(beside.x(), 0.5);
+  EXPECT_LT(beside.y(), 0.0);
+}
+
 // Analytic signed distance to the box [−0.5, 0.5]³.
 double box_distance(const V& p) {
   const V q = p.cwiseAbs() - V::Constant(0.5);

@@ -39,6 +39,65 @@ TEST(SelfCollider, AParticleThatCrossesAFaceInOneSubstepComesBackToItsSide) {
   EXPECT_NEAR(predicted[3].z(), -0.001, 1e-12);
 }
 
+// Two layers: the triangle (particles 0-2) the inner one, facing out
+// along +z, and particle 3 the outer one.
+SelfCollisionLayers two_layers(signed char outward) {
+  SelfCollisionLayers layers;
+  layers.particle_layer = {0, 0, 0, 1};
+  layers.outward = {outward};
+  return layers;
+}
+
+TEST(SelfCollider, BetweenLayersTheOrderPrescribesTheSide) {
+  // The outer particle starts 3 mm under the inner layer (they came through
+  // each other): it is brought out, a quarter thickness per substep, and
+  // then kept at the thickness on the outer side.
+  OverATriangle s;
+  s.collider.set_layers(two_layers(+1));
+  std::vector<V> x = s.previous;
+  x[3].z() = -0.003;
+  double last = x[3].z();
+  for (int substep = 0; substep < 20; ++substep) {
+    const std::vector<V> start = x;
+    s.collider.resolve(start, x, s.w);
+    EXPECT_LE(x[3].z() - last, 0.25 * 0.001 + 1e-12);  // never more than a quarter thickness
+    EXPECT_GE(x[3].z(), last - 1e-12);                 // never back in
+    last = x[3].z();
+  }
+  EXPECT_NEAR(x[3].z(), 0.001, 1e-12);
+  // The triangle wound the other way faces out along −z: out is below.
+  OverATriangle turned;
+  turned.collider.set_layers(two_layers(-1));
+  x = turned.previous;
+  x[3].z() = 0.0005;
+  turned.collider.resolve(turned.previous, x, turned.w);
+  EXPECT_NEAR(x[3].z(), 0.0005 - 0.00025, 1e-12);
+  // Free particles (set_free) are still held between layers.
+  OverATriangle held;
+  held.collider.set_layers(two_layers(+1));
+  held.collider.set_free({1, 1, 1, 1});
+  x = held.previous;
+  x[3].z() = 0.0002;
+  held.collider.resolve(held.previous, x, held.w);
+  EXPECT_NEAR(x[3].z(), 0.0002 + 0.00025, 1e-12);
+}
+
+TEST(SelfCollider, OnlyBetweenLayersSkipsContactsWithinOne) {
+  OverATriangle s;
+  SelfCollisionLayers one;
+  one.particle_layer = {0, 0, 0, 0};
+  one.outward = {1};
+  one.within_layers = false;
+  s.collider.set_layers(one);
+  std::vector<V> x = s.previous;
+  x[3].z() = 0.0002;
+  s.collider.resolve(s.previous, x, s.w);
+  EXPECT_EQ(x[3], V(0.25, 0.25, 0.0002));
+  SelfCollisionLayers mismatched = two_layers(1);
+  mismatched.outward.clear();
+  EXPECT_THROW(s.collider.set_layers(mismatched), InputError);
+}
+
 TEST(SelfCollider, LeavesParticlesBeyondTheThicknessOrBesideTheFace) {
   OverATriangle s;
   std::vector<V> predicted = s.previous;

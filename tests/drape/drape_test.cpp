@@ -255,7 +255,7 @@ TEST(DrapeOutput, ObjIsInTheBodyFilesOwnAxes) {
   cloth.positions = {V(0, 1, 0.3), V(0.1, 1, 0.3), V(0, 1.1, 0.3)};
   cloth.triangles = {
       {{0, 1, 2}, {Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0), Eigen::Vector2d(0, 10)}}};
-  write_drape_obj(dir.path() / "out.obj", body, cloth);
+  write_drape_obj(dir.path() / "out.obj", body, {&cloth});
   std::ifstream in(dir.path() / "out.obj");
   std::string line, object;
   std::vector<V> written, expected;

@@ -1,5 +1,6 @@
 toile_module_test(drape_tests LIBRARIES toile_drape
-                  SOURCES drape/drape_test.cpp drape/drape_quality_test.cpp drape/body_import_test.cpp)
+                  SOURCES drape/drape_test.cpp drape/drape_quality_test.cpp drape/body_import_test.cpp
+                          drape/layers_test.cpp)
 # Placements carried between the shared bodies: each test loads bodies and
 # patterns (4-15 s apiece under ASan), so slow like the drape matrix.
 toile_module_test(drape_placement_tests LIBRARIES toile_drape

@@ -148,6 +148,8 @@ BodyCollider::BodyCollider(const TriangleMesh& body, const BodyColliderSettings&
     }
   }
   std::sort(edges.begin(), edges.end());
+  std::vector<char> boundary_vertex(body_.positions.size(), 0);
+  boundary_.assign(n, 0);
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -158,8 +160,45 @@ BodyCollider::BodyCollider(const TriangleMesh& body, const BodyColliderSettings&
       edge_normals_[static_cast<std::size_t>(edges[k].second / 3)]
                    [static_cast<std::size_t>(edges[k].second % 3)] = sum;
     }
+    if (j == i + 1) {  // an edge of one triangle: the surface's boundary
+      const auto t = static_cast<std::size_t>(edges[i].second / 3);
+      const int k = edges[i].second % 3;
+      boundary_[t] |= static_cast<std::uint8_t>(1u << k);
+      boundary_vertex[static_cast<std::size_t>(body_.triangles[t][static_cast<std::size_t>(k)])] =
+          1;
+      boundary_vertex[static_cast<std::size_t>(
+          body_.triangles[t][static_cast<std::size_t>((k + 1) % 3)])] = 1;
+    }
     i = j;
   }
+  for (std::size_t t = 0; t < n; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      if (boundary_vertex[static_cast<std::size_t>(
+              body_.triangles[t][static_cast<std::size_t>(k)])])
+        boundary_[t] |= static_cast<std::uint8_t>(1u << (3 + k));
+    }
+  }
+}
+
+bool BodyCollider::on_boundary(int triangle, TriangleFeature feature) const {
+  const std::uint8_t bits = boundary_[static_cast<std::size_t>(triangle)];
+  switch (feature) {
+    case TriangleFeature::kFace:
+      return false;
+    case TriangleFeature::kEdgeAB:
+      return (bits & 1u) != 0;
+    case TriangleFeature::kEdgeBC:
+      return (bits & 2u) != 0;
+    case TriangleFeature::kEdgeCA:
+      return (bits & 4u) != 0;
+    case TriangleFeature::kVertexA:
+      return (bits & 8u) != 0;
+    case TriangleFeature::kVertexB:
+      return (bits & 16u) != 0;
+    case TriangleFeature::kVertexC:
+      return (bits & 32u) != 0;
+  }
+  return false;
 }
 
 // The octree's candidates `ids` (with their bounding boxes, when copied beside
@@ -261,7 +300,7 @@ class BodyCollider::ParticleQuery {
       c_.octree_.query(box, tally_.scratch);
     }
     const Nearest near = nearest_among(tally_.scratch, {}, box, radius);
-    if (near.triangle < 0 || (p_ - near.point).dot(normal_at(near)) >= 0.0) return false;
+    if (near.triangle < 0 || !c_.behind(p_, near.point, near.triangle, near.feature)) return false;
     push_out(near, false);
     return true;
   }
@@ -415,7 +454,7 @@ class BodyCollider::ParticleQuery {
   }
 
   void proximity_response(const Nearest& near) {
-    push_out(near, (p_ - near.point).dot(normal_at(near)) >= 0.0);
+    push_out(near, !c_.behind(p_, near.point, near.triangle, near.feature));
   }
 
   const BodyCollider& c_;
@@ -503,7 +542,7 @@ double BodyCollider::signed_distance(const Eigen::Vector3d& p, double max_distan
   const std::size_t count = settings_.use_octree ? candidates.size() : static_cast<std::size_t>(n);
   double best2 = max_distance * max_distance;
   int best = -1;
-  Eigen::Vector3d point;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
   TriangleFeature feature = TriangleFeature::kFace;
   for (std::size_t i = 0; i < count; ++i) {
     const int t = settings_.use_octree ? candidates[i] : static_cast<int>(i);
@@ -517,7 +556,7 @@ double BodyCollider::signed_distance(const Eigen::Vector3d& p, double max_distan
   }
   if (best < 0) return max_distance;
   const double distance = std::sqrt(best2);
-  return (p - point).dot(pseudonormal(best, feature)) < 0.0 ? -distance : distance;
+  return behind(p, point, best, feature) ? -distance : distance;
 }
 
 }  // namespace toile

@@ -10,6 +10,13 @@
 // angle-weighted pseudonormals (Bærentzen & Aanæs 2005, "Signed distance
 // computation using the angle weighted pseudonormal").
 //
+// Open surfaces: the layer a garment rests on (a draped shirt under a
+// hoody) is an open sheet wound to face away from the body. A point whose
+// nearest surface point lies on the sheet's boundary (an edge of one
+// triangle, or a vertex on one) is outside, whichever side it is on: below
+// a shirt's hem and nearer the legs is not under the shirt. A closed body
+// has no boundary, so nothing changes for it.
+//
 // Speed: each particle keeps the candidate list of a box grown by
 // cache_margin around its swept box, and reuses it while later swept boxes
 // stay inside; a particle proved outside at the end of one call (its next
@@ -66,8 +73,8 @@ struct CollisionCounters {
 class BodyCollider final : public Collider {
  public:
   /// `body`: closed, outward-wound (counter-clockwise seen from outside),
-  /// in metres; the collider keeps its own copy, its triangles reordered
-  /// (Morton order) for memory locality. Throws InputError for an
+  /// or an open sheet wound to face outward (see the header), in metres; the collider keeps its own
+  /// copy, its triangles reordered (Morton order) for memory locality. Throws InputError for an
   /// invalid mesh or negative settings.
   BodyCollider(const TriangleMesh& body, const BodyColliderSettings& settings = {});
 
@@ -146,6 +153,14 @@ class BodyCollider final : public Collider {
   void for_each_candidate(std::span<const int> ids, std::span<const FloatBox> id_boxes,
                           Visit&& visit, std::int64_t& tests) const;
   Eigen::Vector3d pseudonormal(int triangle, TriangleFeature feature) const;
+  /// The feature lies on the surface's boundary (an open sheet's): never inside.
+  bool on_boundary(int triangle, TriangleFeature feature) const;
+  /// Inside: behind the surface at its nearest point `point` on `feature`.
+  bool behind(const Eigen::Vector3d& p, const Eigen::Vector3d& point, int triangle,
+              TriangleFeature feature) const {
+    return !on_boundary(triangle, feature) &&
+           (p - point).dot(pseudonormal(triangle, feature)) < 0.0;
+  }
   void resolve_particle(const Eigen::Vector3d& start, Eigen::Vector3d& p, double offset,
                         double friction, ParticleCache& cache, Tally& tally) const;
 
@@ -159,6 +174,9 @@ class BodyCollider final : public Collider {
   std::vector<FloatBox> boxes_;                               ///< each triangle's, grown by 1 µm
   std::vector<std::array<Eigen::Vector3d, 3>> edge_normals_;  ///< pseudonormals of ab, bc, ca
   std::vector<Eigen::Vector3d> vertex_normals_;
+  /// Per triangle, the features on the boundary: bits 0-2 the edges ab, bc,
+  /// ca; bits 3-5 the vertices a, b, c. All zero on a closed body.
+  std::vector<std::uint8_t> boundary_;
   std::vector<ParticleCache> caches_;  ///< per particle of the cloth being resolved
   std::atomic<std::int64_t> calls_{0}, queries_{0}, hits_{0}, tests_{0}, contacts_{0};
 };

@@ -24,6 +24,9 @@ namespace {
 // particle lies on the line of that triangle's edge, beside the face, and
 // only a fold brings it over.
 constexpr double kFaceTolerance = 0.05;
+// Of the thickness: the most a particle on the wrong side of another
+// layer is moved back per substep (see resolve).
+constexpr double kLayerReturn = 0.25;
 
 // Teschner et al. 2003, "Optimized spatial hashing for collision detection
 // of deformable objects": cells hashed into a table of prime-multiplied
@@ -191,6 +194,15 @@ void SelfCollider::set_free(std::vector<char> free) {
   free_ = std::move(free);
 }
 
+void SelfCollider::set_layers(SelfCollisionLayers layers) {
+  if (!layers.particle_layer.empty() && (layers.particle_layer.size() != same_point_.size() ||
+                                         layers.outward.size() != triangles_.size())) {
+    throw InputError("self-collision: the layers do not match the cloth");
+  }
+  layers_ = std::move(layers);
+  listed_at_.clear();  // the list is built again, with the new rule
+}
+
 bool SelfCollider::list_is_stale(std::span<const Eigen::Vector3d> x) const {
   if (listed_at_.size() != x.size()) return true;
   const double limit2 = 0.25 * list_margin_ * list_margin_;
@@ -241,6 +253,18 @@ void SelfCollider::find_pairs(std::span<const Eigen::Vector3d> x, int p,
   const Eigen::Vector3d& xp = x[static_cast<std::size_t>(p)];
   for (const int t : hash_.near(xp)) {
     const auto& tri = triangles_[static_cast<std::size_t>(t)];
+    // Between layers, the side the order prescribes: out of a lower
+    // layer's triangle, into a higher one's.
+    signed char prescribed = 0;
+    if (!layers_.particle_layer.empty()) {
+      const int mine = layers_.particle_layer[static_cast<std::size_t>(p)];
+      const int theirs = layers_.particle_layer[tri[0]];
+      if (mine == theirs && !layers_.within_layers) continue;
+      if (mine != theirs && layers_.prescribed) {
+        const signed char out_side = layers_.outward[static_cast<std::size_t>(t)];
+        prescribed = static_cast<signed char>(mine > theirs ? out_side : -out_side);
+      }
+    }
     if (!holds(triangle_box(x, tri, reach), xp)) continue;
     const Nearness near = nearness(p, tri);
     if (near == Nearness::kCorner) continue;
@@ -249,8 +273,9 @@ void SelfCollider::find_pairs(std::span<const Eigen::Vector3d> x, int p,
     if ((xp - closest).squaredNorm() > reach * reach ||
         !project(xp, x[tri[0]], x[tri[1]], x[tri[2]], proj))
       continue;
-    out.push_back({p, t, static_cast<signed char>(proj.distance >= 0.0 ? 1 : -1),
-                   near == Nearness::kNeighbour});
+    const auto side = static_cast<signed char>(proj.distance >= 0.0 ? 1 : -1);
+    out.push_back(
+        {p, t, prescribed != 0 ? prescribed : side, near == Nearness::kNeighbour, prescribed != 0});
   }
 }
 
@@ -260,14 +285,23 @@ void SelfCollider::resolve(std::span<const Eigen::Vector3d> previous, std::span<
   for (Pair& pair : pairs_) {
     const auto& t = triangles_[static_cast<std::size_t>(pair.triangle)];
     const std::size_t p = static_cast<std::size_t>(pair.particle);
-    if (!free_.empty() && (free_[p] || free_[t[0]] || free_[t[1]] || free_[t[2]])) continue;
+    if (!pair.prescribed && !free_.empty() &&
+        (free_[p] || free_[t[0]] || free_[t[1]] || free_[t[2]]))
+      continue;
     Projection proj;
     if (!project(x[p], x[t[0]], x[t[1]], x[t[2]], proj)) continue;
     if (proj.weights.minCoeff() < (pair.neighbour ? 0.0 : -kFaceTolerance)) {
-      pair.side = static_cast<signed char>(proj.distance >= 0.0 ? 1 : -1);
+      if (!pair.prescribed) pair.side = static_cast<signed char>(proj.distance >= 0.0 ? 1 : -1);
       continue;
     }
-    const double depth = thickness_ - pair.side * proj.distance;
+    // A particle on the wrong side of another layer (the layers came
+    // through each other before the order was imposed) goes back at most a
+    // quarter thickness per substep: a whole hem pulled in at once, or a
+    // particle pinched between two layers pushed both ways, would explode
+    // (a full thickness did, on a hoody over a shirt).
+    const double depth = pair.prescribed ? std::min(thickness_ - pair.side * proj.distance,
+                                                    kLayerReturn * thickness_)
+                                         : thickness_ - pair.side * proj.distance;
     if (depth <= 0.0) continue;
     const Eigen::Vector3d on_face = proj.weights.cwiseMax(0.0);
     const Eigen::Vector3d b = on_face / on_face.sum();

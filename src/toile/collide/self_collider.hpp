@@ -55,6 +55,22 @@ class TriangleHash {
   std::vector<int> members_;
 };
 
+/// Garments worn one over another, as one cloth: each particle's layer (0
+/// the innermost) and each triangle's outward sign (+1 when its normal,
+/// (b − a) × (c − a), faces away from the body). Between two layers the
+/// side is not remembered but prescribed: a particle stays on the outer
+/// side of a lower layer's triangles and on the inner side of a higher
+/// layer's, so that a crossing between layers is undone rather than kept
+/// (the "layer" order of commercial tools).
+struct SelfCollisionLayers {
+  std::vector<int> particle_layer;   ///< per particle; empty: one layer
+  std::vector<signed char> outward;  ///< per triangle
+  bool within_layers = true;         ///< false: only contacts between layers (sewing)
+  /// false: sides between layers remembered as within one (while a garment
+  /// is sewn, before its pieces are round the body and `outward` is known).
+  bool prescribed = true;
+};
+
 class SelfCollider {
  public:
   /// `triangles` over particles 0 … particle_count − 1. `same_point[i]` is a
@@ -81,12 +97,17 @@ class SelfCollider {
   /// there: held, it would stay through itself.
   void set_free(std::vector<char> free);
 
+  /// The layers (SelfCollisionLayers); a triangle's layer is its first
+  /// corner's. Free particles (set_free) stay held between layers.
+  void set_layers(SelfCollisionLayers layers);
+
  private:
   struct Pair {
     int particle;
     int triangle;
     signed char side;  // +1: on the side the triangle's normal points to
     bool neighbour;    // a corner of the triangle shares a triangle with the particle
+    bool prescribed;   // between layers: the side is the layers' order
   };
   enum class Nearness { kApart, kNeighbour, kCorner };
 
@@ -108,6 +129,7 @@ class SelfCollider {
   TriangleHash hash_;
   std::vector<Pair> pairs_;  // sorted by particle, then triangle
   std::vector<char> free_;
+  SelfCollisionLayers layers_;
   std::vector<Eigen::Vector3d> listed_at_;  // positions when pairs_ was built
 };
 

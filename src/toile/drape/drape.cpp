@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <memory>
 
 #include "toile/collide/collider.hpp"
 #include "toile/drape/fit_map.hpp"
+#include "toile/drape/layers.hpp"
 #include "toile/error.hpp"
 #include "toile/mesh/self_intersection.hpp"
 #include "toile/sim/garment_cloth.hpp"
@@ -213,9 +215,39 @@ void throw_if_unstable(const StepReport& step, const char* phase) {
       "); try a smaller time step, more substeps or a coarser grid");
 }
 
-// Each piece's fabric: its own from settings.piece_fabrics, else the
-// garment's.
-FabricsByPiece piece_fabrics(const Garment& garment, const DrapeSettings& settings) {
+// Particles placed below the floor (a garment longer than the body's legs)
+// start on it, 1 cm up, with a note; the collider would otherwise throw
+// them up in one substep.
+void lay_on_the_floor(ClothModel& model, double floor_y, DrapeReport& report) {
+  int lifted = 0;
+  for (Eigen::Vector3d& p : model.positions) {
+    if (p.y() < floor_y + 0.01) p.y() = floor_y + 0.01, ++lifted;
+  }
+  if (lifted > 0)
+    report.notes.push_back(std::to_string(lifted) +
+                           " particle(s) were placed below the floor: they start on it");
+}
+
+// The draped cloth's measures and the verdict on them.
+void measure_draped(const Garment& garment, const DrapeBody& body, const BodyCollider& collider,
+                    double grid_cm, std::span<const TriangleMesh> surfaces_beneath,
+                    DrapeResult& result) {
+  DrapeReport& r = result.report;
+  measure_strain(result.cloth, result.on_gathered_seam, r);
+  r.penetrating_particles = 0;
+  r.penetration_max_mm = 0.0;
+  measure_penetration(result.cloth, collider, r);
+  r.quality = measure_drape_quality(garment, result.cloth, grid_cm, body, r.piece_parts);
+  measure_layer_contact(result.cloth, surfaces_beneath, r);
+  r.verdict = judge_drape(
+      {r.sewn, r.at_rest, r.cancelled, r.seam_gap_max_mm, r.penetrating_particles, r.strain_max,
+       r.strain_p99, r.settle_steps, r.crossings_with_layers_below, r.particles_under_layers_below},
+      r.quality);
+}
+
+}  // namespace
+
+FabricsByPiece fabrics_by_piece(const Garment& garment, const DrapeSettings& settings) {
   if (settings.piece_fabrics.empty()) return settings.fabric;
   for (const auto& [name, fabric] : settings.piece_fabrics) {
     if (!garment.find_piece(name)) {
@@ -230,21 +262,6 @@ FabricsByPiece piece_fabrics(const Garment& garment, const DrapeSettings& settin
   }
   return FabricsByPiece(std::move(by_piece));
 }
-
-// Particles placed below the floor (a garment longer than the body's legs)
-// start on it, 1 cm up, with a note; the collider would otherwise throw
-// them up in one substep.
-void lay_on_the_floor(ClothModel& model, double floor_y, DrapeReport& report) {
-  int lifted = 0;
-  for (Eigen::Vector3d& p : model.positions) {
-    if (p.y() < floor_y + 0.01) p.y() = floor_y + 0.01, ++lifted;
-  }
-  if (lifted > 0)
-    report.notes.push_back(std::to_string(lifted) +
-                           " particle(s) were placed below the floor: they start on it");
-}
-
-}  // namespace
 
 ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
                          const BodyCollider& collider, const DrapeSettings& settings,
@@ -276,23 +293,65 @@ ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
   report.piece_parts = assign_body_parts(garment, placement.place, body_skeleton(body.landmarks));
   add_constraint_points(
       model, garment, body,
-      0.5 * piece_fabrics(garment, settings).thickest() + settings.collider.skin_offset);
+      0.5 * fabrics_by_piece(garment, settings).thickest() + settings.collider.skin_offset);
   return model;
 }
 
-DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSettings& settings) {
+namespace {
+
+// The settling phase: `model` (merged) under gravity until at rest, against
+// `colliders`, its positions left at the last step's.
+void settle(ClothModel& model, const FabricsByPiece& fabrics, const SolverSettings& solver_settings,
+            std::span<Collider* const> colliders, const DrapeSettings& settings,
+            DrapeReport& report) {
+  ClothSolver solver(model, fabrics, solver_settings);
+  for (Collider* c : colliders) solver.add_collider(*c);
+  Untangling untangling(model, solver_settings.self_collision_thickness > 0.0);
+  untangling.check(0, solver, report);
+  for (int step = 1; step <= settings.max_settle_steps; ++step) {
+    throw_if_unstable(solver.step(kLoadPhase), "settling");
+    untangling.check(step, solver, report);
+    report.settle_steps = step;
+    report.max_speed = max_speed(solver.state());
+    if (settings.on_progress) {
+      settings.on_progress(
+          {"settling", step, 0.0, report.max_speed, &solver.state().positions, &model.triangles});
+    }
+    if (step >= settings.min_settle_steps && report.max_speed < settings.rest_speed) {
+      report.at_rest = true;
+      break;
+    }
+    if (settings.cancelled && settings.cancelled()) {
+      report.cancelled = true;
+      break;
+    }
+  }
+  model.positions = solver.state().positions;
+}
+
+}  // namespace
+
+DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSettings& settings,
+                  std::span<const LayerBeneath> beneath) {
   const Clock::time_point start = Clock::now();
   DrapeResult result;
   DrapeReport& report = result.report;
   BodyCollider collider(body.mesh, settings.collider);
-  ClothModel model = prepare_cloth(garment, body, collider, settings, report);
+  DrapeSettings placed = settings;
+  placed.placement.clearance_cm += layers_standoff_cm(beneath, collider);
+  ClothModel model = prepare_cloth(garment, body, collider, placed, report);
+  const FabricsByPiece fabrics = fabrics_by_piece(garment, settings);
+  // The layers beneath, frozen as they rest, for the sewing: the pieces
+  // arranged under them go out through them on the first substep.
+  const std::unique_ptr<BodyCollider> layers =
+      layers_collider(beneath, layer_surfaces(beneath, collider), settings.collider);
   // The floor the body stands on: a garment longer than the legs (trousers
   // made for a taller body) lies on it, as it would in a fitting room. What
   // was placed through it starts on it.
   const double floor_y = mesh_bounds(body.mesh).min().y();
   PlaneCollider floor(floor_y);
   lay_on_the_floor(model, floor_y, report);
-  std::vector<char> on_gathered_seam = gathered_seam_particles(model, garment);
+  result.on_gathered_seam = gathered_seam_particles(model, garment);
   const auto finish = [&](ClothModel cloth) {
     result.cloth = std::move(cloth);
     report.particles = result.cloth.particle_count();
@@ -301,7 +360,7 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
     const CollisionCounters counters = collider.counters();
     report.collision_tests = counters.triangle_tests;
     report.collision_queries = counters.particle_queries;
-    measure_strain(result.cloth, on_gathered_seam, report);
+    measure_strain(result.cloth, result.on_gathered_seam, report);
     measure_penetration(result.cloth, collider, report);
     report.seconds_total = seconds_since(start);
     return std::move(result);
@@ -311,21 +370,19 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
     return finish(std::move(model));
   }
 
-  // Sewing, against the body.
-  const auto progress = [&](std::string_view phase, int step, double gap, const ClothState& s,
-                            const std::vector<Triangle>& triangles) {
-    if (settings.on_progress)
-      settings.on_progress({phase, step, gap, max_speed(s), &s.positions, &triangles});
-  };
+  // Sewing, against the body and the layers beneath, frozen: XPBD's seam
+  // springs close a seam within a substep or two, and a layer struck that
+  // fast would be thrown off the body.
   SewingSettings sewing = settings.sewing;
   sewing.on_step = [&](int step, double gap, const ClothState& state) {
-    progress("sewing", step, gap, state, model.triangles);
+    if (settings.on_progress)
+      settings.on_progress(
+          {"sewing", step, gap, max_speed(state), &state.positions, &model.triangles});
   };
   sewing.cancelled = settings.cancelled;
   // Sewn frictionless, as commercial tools sew: the seams draw their pieces
   // across the body (over a shoulder, under an arm), where friction would
   // only slow them.
-  const FabricsByPiece fabrics = piece_fabrics(garment, settings);
   std::vector<FabricProperties> frictionless = fabrics.all();
   for (FabricProperties& f : frictionless) f.friction = 0.0;
   const FabricsByPiece sewing_fabrics(std::move(frictionless));
@@ -345,8 +402,12 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   // or two, faster than any contact could follow, and pieces arranged
   // around the body may have to pass one another to meet.
   sewing_solver.self_collision_thickness = 0.0;
-  Collider* colliders[] = {&collider, &floor};
-  const SewingReport sewn = sew(model, sewing_fabrics, sewing_solver, sewing, colliders);
+  // The body first, then the layers beneath (which keep the cloth further
+  // out than the body does), then the floor.
+  std::vector<Collider*> sewing_colliders = {&collider};
+  if (layers) sewing_colliders.push_back(layers.get());
+  sewing_colliders.push_back(&floor);
+  const SewingReport sewn = sew(model, sewing_fabrics, sewing_solver, sewing, sewing_colliders);
   throw_if_unstable(sewn.stop, "sewing");
   report.sewn = sewn.sewn;
   report.cancelled = sewn.cancelled;
@@ -356,43 +417,36 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
   report.seconds_sewing = seconds_since(start);
   if (settings.stop_after == DrapeStage::kSewn || report.cancelled) return finish(std::move(model));
 
-  // Merging, then draping until at rest.
+  // Merging, then draping until at rest: with the layers beneath, all
+  // together as one cloth that keeps from itself, so that this layer's
+  // weight presses on them (a skirt's waist gathers the shirt under it).
   const Clock::time_point settle_start = Clock::now();
   MergedCloth merged = merge_sewn_pieces(model);
-  on_gathered_seam = merged_flags(on_gathered_seam, merged);
+  result.on_gathered_seam = merged_flags(result.on_gathered_seam, merged);
   SolverSettings settle_settings = stepping;
   settle_settings.drag = settings.settle_drag;
   settle_settings.substeps = std::max(stepping.substeps, settings.settle_substeps);
-  ClothSolver solver(merged.model, fabrics, settle_settings);
-  solver.add_collider(collider);
-  solver.add_collider(floor);
-  Untangling untangling(merged.model, settle_settings.self_collision_thickness > 0.0);
-  untangling.check(0, solver, report);
-  for (int step = 1; step <= settings.max_settle_steps; ++step) {
-    throw_if_unstable(solver.step(kLoadPhase), "settling");
-    untangling.check(step, solver, report);
-    report.settle_steps = step;
-    report.max_speed = max_speed(solver.state());
-    progress("settling", step, 0.0, solver.state(), merged.model.triangles);
-    if (step >= settings.min_settle_steps && report.max_speed < settings.rest_speed) {
-      report.at_rest = true;
-      break;
-    }
-    if (settings.cancelled && settings.cancelled()) {
-      report.cancelled = true;
-      break;
-    }
+  settle_settings.self_collision_thickness =
+      layered_thickness(beneath, fabrics, settle_settings.self_collision_thickness);
+  WornCloths worn(beneath, merged.model);
+  // Between layers always; within each only with self-collision asked for.
+  if (!beneath.empty()) {
+    settle_settings.self_collision_layers =
+        worn.layers(collider, settings.solver.self_collision_thickness > 0.0);
   }
-  merged.model.positions = solver.state().positions;
+  Collider* settle_colliders[] = {&collider, &floor};
+  settle(worn.cloth(), beneath.empty() ? fabrics : joined_fabrics(beneath, garment, fabrics),
+         settle_settings, settle_colliders, settings, report);
+  worn.split(beneath, merged.model);
   report.seconds_settle = seconds_since(settle_start);
-  report.quality =
-      measure_drape_quality(garment, merged.model, settings.grid_cm, body, report.piece_parts);
   DrapeResult done = finish(std::move(merged.model));
-  const DrapeReport& r = done.report;
-  done.report.verdict =
-      judge_drape({r.sewn, r.at_rest, r.cancelled, r.seam_gap_max_mm, r.penetrating_particles,
-                   r.strain_max, r.strain_p99, r.settle_steps},
-                  r.quality);
+  const std::vector<TriangleMesh> rested = layer_surfaces(beneath, collider);
+  measure_draped(garment, body, collider, settings.grid_cm, rested, done);
+  // The layers beneath, moved by this one: measured again where they rest.
+  for (std::size_t i = 0; i < beneath.size(); ++i) {
+    measure_draped(*beneath[i].garment, body, collider, beneath[i].settings->grid_cm,
+                   std::span(rested).first(i), *beneath[i].result);
+  }
   return done;
 }
 

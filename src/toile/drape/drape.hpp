@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -119,6 +120,11 @@ struct DrapeReport {
   /// itself at the last check, or self-collision was off). Until then the
   /// particles near its crossings were let through.
   int self_collision_from_step = -1;
+  /// Over layers beneath (drape()'s `beneath`; 0 without): pairs of this
+  /// cloth's triangles and theirs that pass through each other
+  /// (crossings_between), and this cloth's particles under them.
+  int crossings_with_layers_below = 0;
+  int particles_under_layers_below = 0;
   bool used_pattern_placement = false;
   std::vector<BodyPart> piece_parts;  ///< each piece's body part, in the garment's order
   std::vector<GatheredSeam> gathered_seams;
@@ -135,7 +141,26 @@ struct DrapeResult {
   /// sewn (seam pairs closed, not yet merged) or draped (merged, at rest).
   ClothModel cloth;
   DrapeReport report;
+  /// Per particle of `cloth`: sewn on a gathered seam, where the strain
+  /// leaves out the springs along the seam (a gather folds finer than the
+  /// grid).
+  std::vector<char> on_gathered_seam;
 };
+
+/// A garment draped before this one, that this one is worn over
+/// (drape_layers).
+struct LayerBeneath {
+  const Garment* garment = nullptr;
+  const DrapeSettings* settings = nullptr;
+  /// Its drape, at rest. drape() moves its cloth as the garment over it
+  /// settles on it, and measures it again there (report and verdict).
+  DrapeResult* result = nullptr;
+};
+
+/// Each piece's fabric: its own from settings.piece_fabrics, else the
+/// garment's (settings.fabric). Throws InputError for a piece_fabrics name
+/// that is no piece of the garment.
+FabricsByPiece fabrics_by_piece(const Garment& garment, const DrapeSettings& settings);
 
 /// The cloth of `garment` as it starts on `body` (whose collider is
 /// `collider`), before sewing: pieces
@@ -146,11 +171,19 @@ ClothModel prepare_cloth(const Garment& garment, const DrapeBody& body,
                          const BodyCollider& collider, const DrapeSettings& settings,
                          DrapeReport& report);
 
-/// Drapes `garment` on `body`. Throws InputError for a garment whose seams
+/// Drapes `garment` on `body`, over the layers `beneath` (none: on the body
+/// alone; inner first). It is sewn outside them, with them frozen as an
+/// obstacle it may not enter (placed clear of them, pushed out on the first
+/// substep where it was not); then it settles with them as one cloth whose
+/// layers keep their order (self-collision between layers of their
+/// thicknesses and a millimetre, the side prescribed; within a layer only
+/// with solver.self_collision_thickness > 0), so that it presses on them.
+/// Throws InputError for a garment whose seams
 /// do not match (one side over kMaxGatherRatio times the other: a gather is
 /// fine, a wrong edge is not), pieces that cannot be placed, or settings the
 /// solver refuses; sewing that does not close and a cloth that does not
 /// come to rest are not errors: the report's verdict says so.
-DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSettings& settings);
+DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSettings& settings,
+                  std::span<const LayerBeneath> beneath = {});
 
 }  // namespace toile

@@ -3,15 +3,23 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <string>
 #include <tuple>
+#include <utility>
 
 namespace toile {
 namespace {
 
 // Colours (linear RGB): a warm grey body, a deep teal garment, far apart in
-// hue and lightness so the garment reads against the body in any view.
+// hue and lightness so the garment reads against the body in any view; the
+// layers over it in a dark wine, then an ochre, a slate blue and a moss.
 const Eigen::Vector4d kBodyColour(0.62, 0.55, 0.50, 1.0);
 const Eigen::Vector4d kGarmentColour(0.05, 0.22, 0.30, 1.0);
+const Eigen::Vector4d kLayerColours[] = {kGarmentColour,
+                                         {0.30, 0.04, 0.07, 1.0},
+                                         {0.45, 0.30, 0.05, 1.0},
+                                         {0.12, 0.14, 0.32, 1.0},
+                                         {0.14, 0.22, 0.06, 1.0}};
 
 NamedMesh in_file_axes(NamedMesh mesh, const Eigen::Matrix3d& to_file_axes) {
   for (Eigen::Vector3d& p : mesh.mesh.positions) p = to_file_axes * p;
@@ -82,16 +90,29 @@ NamedMesh body_mesh(const DrapeBody& body) {
   return out;
 }
 
+std::vector<NamedMesh> garment_meshes(const std::vector<const ClothModel*>& cloths) {
+  std::vector<NamedMesh> meshes;
+  for (std::size_t i = 0; i < cloths.size(); ++i) {
+    meshes.push_back(garment_mesh(*cloths[i]));
+    if (cloths.size() == 1) break;
+    meshes.back().name = "garment_" + std::to_string(i + 1);
+    meshes.back().base_colour = kLayerColours[i % std::size(kLayerColours)];
+  }
+  return meshes;
+}
+
 void write_drape_glb(const std::filesystem::path& file, const DrapeBody& body,
-                     const ClothModel& cloth) {
-  const std::array<NamedMesh, 2> meshes{body_mesh(body), garment_mesh(cloth)};
+                     const std::vector<const ClothModel*>& cloths) {
+  std::vector<NamedMesh> meshes = garment_meshes(cloths);
+  meshes.insert(meshes.begin(), body_mesh(body));
   write_glb(file, meshes);
 }
 
 void write_drape_obj(const std::filesystem::path& file, const DrapeBody& body,
-                     const ClothModel& cloth) {
-  const std::array<NamedMesh, 2> meshes{in_file_axes(body_mesh(body), body.to_file_axes),
-                                        in_file_axes(garment_mesh(cloth), body.to_file_axes)};
+                     const std::vector<const ClothModel*>& cloths) {
+  std::vector<NamedMesh> meshes = garment_meshes(cloths);
+  meshes.insert(meshes.begin(), body_mesh(body));
+  for (NamedMesh& mesh : meshes) mesh = in_file_axes(std::move(mesh), body.to_file_axes);
   write_obj(file, meshes);
 }
 
@@ -161,6 +182,8 @@ nlohmann::json drape_report_json(const DrapeReport& r) {
           {"collision_tests", r.collision_tests},
           {"collision_queries", r.collision_queries},
           {"self_collision_from_step", r.self_collision_from_step},
+          {"crossings_with_layers_below", r.crossings_with_layers_below},
+          {"particles_under_layers_below", r.particles_under_layers_below},
           {"used_pattern_placement", r.used_pattern_placement},
           {"piece_parts", parts},
           {"gathered_seams", gathered},

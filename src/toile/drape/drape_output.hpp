@@ -30,15 +30,21 @@ NamedMesh body_mesh(const DrapeBody& body);
 /// lit on both faces, any other with the renderer's default material.
 render::SceneMesh scene_mesh(const NamedMesh& named);
 
-/// Writes body and garment as glTF binary (simulation frame: metres, y up,
-/// as glTF wants). Atomic; OutputError on failure.
-void write_drape_glb(const std::filesystem::path& file, const DrapeBody& body,
-                     const ClothModel& cloth);
+/// The garments a body wears, inner first, as meshes (garment_mesh): one
+/// `garment`, or several `garment_1` (the innermost), `garment_2`, …, each in
+/// its own colour.
+std::vector<NamedMesh> garment_meshes(const std::vector<const ClothModel*>& cloths);
 
-/// Writes objects `body` and `garment` as OBJ, in metres, in the body
-/// file's own axes. Atomic; OutputError on failure.
+/// Writes the body and its garments (garment_meshes) as glTF binary
+/// (simulation frame: metres, y up, as glTF wants). Atomic; OutputError on
+/// failure.
+void write_drape_glb(const std::filesystem::path& file, const DrapeBody& body,
+                     const std::vector<const ClothModel*>& cloths);
+
+/// Writes objects `body` and its garments (garment_meshes) as OBJ, in
+/// metres, in the body file's own axes. Atomic; OutputError on failure.
 void write_drape_obj(const std::filesystem::path& file, const DrapeBody& body,
-                     const ClothModel& cloth);
+                     const std::vector<const ClothModel*>& cloths);
 
 /// The report as JSON (docs/formats/drape-report.md).
 nlohmann::json drape_report_json(const DrapeReport& report);

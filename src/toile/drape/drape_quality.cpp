@@ -512,6 +512,14 @@ DrapeVerdict judge_drape(const RunMeasures& run, const DrapeQuality& q,
     why.push_back(count(run.penetrating_particles, "particle is", "particles are") +
                   " inside the body");
   }
+  if (run.crossings_with_layers_below > limits.layer_crossings) {
+    why.push_back(count(run.crossings_with_layers_below, "pair", "pairs") +
+                  " of triangles cross the layers beneath");
+  }
+  if (run.particles_under_layers_below > limits.particles_under_layers) {
+    why.push_back(count(run.particles_under_layers_below, "particle is", "particles are") +
+                  " under the layers beneath");
+  }
   if (run.strain_p99 >= limits.strain_p99) {
     why.push_back(
         format("strain p99 %.3f is over the limit %.2f", run.strain_p99, limits.strain_p99));

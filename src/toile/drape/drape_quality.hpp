@@ -35,6 +35,9 @@ struct QualityLimits {
   double strain_max = 0.50;
   double seam_gap_mm = 1.0;  ///< before the merge (sewing) and after it
   int penetrating_particles = 0;
+  /// Over the layers beneath: crossing triangle pairs, and particles under them.
+  int layer_crossings = 0;
+  int particles_under_layers = 0;
   /// Share of a limb's circumference its pieces must go round (median over
   /// slices along the limb).
   double limb_coverage = 0.75;
@@ -89,6 +92,7 @@ struct RunMeasures {
   int penetrating_particles = 0;
   double strain_max = 0.0, strain_p99 = 0.0;
   int settle_steps = 0;
+  int crossings_with_layers_below = 0, particles_under_layers_below = 0;
 };
 
 struct DrapeVerdict {

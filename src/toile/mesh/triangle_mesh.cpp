@@ -6,6 +6,13 @@
 
 namespace toile {
 
+void append_mesh(TriangleMesh& to, const TriangleMesh& mesh) {
+  const int first = to.vertex_count();
+  to.positions.insert(to.positions.end(), mesh.positions.begin(), mesh.positions.end());
+  for (const auto& t : mesh.triangles)
+    to.triangles.push_back({t[0] + first, t[1] + first, t[2] + first});
+}
+
 Eigen::AlignedBox3d mesh_bounds(const TriangleMesh& mesh) {
   Eigen::AlignedBox3d box;
   for (const Eigen::Vector3d& p : mesh.positions) box.extend(p);

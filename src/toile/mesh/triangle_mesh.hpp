@@ -25,6 +25,10 @@ struct TriangleMesh {
 /// The axis-aligned box around every vertex (empty for a mesh without any).
 Eigen::AlignedBox3d mesh_bounds(const TriangleMesh& mesh);
 
+/// Adds `mesh`'s vertices and triangles to `to` (its triangles renumbered
+/// after `to`'s vertices; positions only: normals and uvs are not carried).
+void append_mesh(TriangleMesh& to, const TriangleMesh& mesh);
+
 /// The unit normal of each vertex: the mean of its triangles' normals
 /// weighted by the triangles' corner angles there (Thürmer & Wüthrich 1998,
 /// "Computing vertex normals from polygonal meshes"), which does not depend

@@ -173,6 +173,7 @@ ClothSolver::ClothSolver(const ClothModel& model, const FabricsByPiece& fabrics,
   if (settings.self_collision_thickness > 0.0) {
     self_collider_.emplace(
         make_self_collider(model, knots, settings.self_collision_thickness, contact_.friction));
+    self_collider_->set_layers(settings.self_collision_layers);
   }
   state_ = make_cloth_state(model, fabrics);
   last_good_ = state_;

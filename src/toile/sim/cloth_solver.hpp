@@ -50,6 +50,9 @@ struct SolverSettings {
   /// particle from every triangle it is not a corner of; 0: the cloth may
   /// pass through itself.
   double self_collision_thickness = 0.0;
+  /// With self-collision: garments worn one over another as one cloth
+  /// (SelfCollisionLayers; empty: one garment).
+  SelfCollisionLayers self_collision_layers;
 };
 
 /// What a step applies. The paper's sewing alternates the two phases below
