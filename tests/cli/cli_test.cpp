@@ -314,6 +314,42 @@ TEST(Cli, DrapeRefusesBadBodiesAndPatternsAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+// Two layers, the outer one sewn only (a whole layered drape takes half a
+// minute here; docs/benchmarks.md): both in the outputs (garment_1 the
+// innermost), a report per layer with its own fabric and piece fabrics,
+// and a run verdict that is failed exactly when a layer's is, with the exit
+// code to match.
+TEST(Cli, DrapeLayersWritesEveryLayerAndAReportPerLayer) {
+  TOILE_SKIP_UNDER_SANITIZERS("a two-layer drape through the CLI");
+  const test::TempDir dir;
+  const auto d = [&](const char* name) { return (dir.path() / name).string(); };
+  const Outcome r =
+      run("drape --layer sample:tshirt --layer sample:straight_skirt@denim --grid 4 "
+          "--stop-after sewn --piece-fabric 2.back=wool_suiting "
+          "--piece-fabric tshirt.front=silk_charmeuse -o " +
+          d("out.glb") + " --obj " + d("out.obj") + " --report " + d("report.json"));
+  ASSERT_TRUE(r.code == 0 || r.code == 3) << r.output;
+  const auto report = nlohmann::json::parse(slurp(dir.path() / "report.json"));
+  ASSERT_EQ(report["layers"].size(), 2u);
+  const auto& inner = report["layers"][0];
+  const auto& outer = report["layers"][1];
+  EXPECT_EQ(inner["garment"], "tshirt");
+  EXPECT_EQ(inner["piece_fabrics"]["front"], "silk_charmeuse");
+  EXPECT_NE(inner["verdict"], "unchecked");  // the layers beneath are draped whatever --stop-after
+  EXPECT_EQ(outer["garment"], "straight_skirt");
+  EXPECT_EQ(outer["fabric"], "denim");
+  EXPECT_EQ(outer["piece_fabrics"]["back"], "wool_suiting");
+  EXPECT_EQ(outer["verdict"], "unchecked");
+  const bool failed = inner["verdict"] == "failed";
+  EXPECT_EQ(report["verdict"], failed ? "failed" : "unchecked");
+  EXPECT_EQ(r.code, failed || !outer["sewn"].get<bool>() ? 3 : 0) << r.output;
+  const std::string obj = slurp(dir.path() / "out.obj");
+  for (const char* object : {"o body\n", "o garment_1\n", "o garment_2\n"}) {
+    EXPECT_NE(obj.find(object), std::string::npos) << object;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "out.glb"));
+}
+
 // A skirt whose back is denim: the report names it, and it drapes.
 TEST(Cli, DrapeDressesAPieceInItsOwnFabric) {
   TOILE_SKIP_UNDER_SANITIZERS("a whole drape through the CLI");
