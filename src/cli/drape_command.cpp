@@ -75,14 +75,13 @@ void write_renders(const fs::path& dir, const DrapeBody& body,
   render::Scene scene;
   scene.meshes = {scene_mesh(body_named)};
   Eigen::AlignedBox3d box = mesh_bounds(body_named.mesh);
-  const std::vector<NamedMesh> garments = garment_meshes(cloths);
+  std::vector<std::vector<int>> particle_of_vertex;
+  const std::vector<NamedMesh> garments = garment_meshes(cloths, &particle_of_vertex);
   for (std::size_t i = 0; i < garments.size(); ++i) {
     scene.meshes.push_back(scene_mesh(garments[i]));
     box.extend(mesh_bounds(garments[i].mesh));
     if (fit_map) {
-      std::vector<int> particle_of_vertex;
-      garment_mesh(*cloths[i], &particle_of_vertex);
-      paint_fit_map(scene.meshes.back(), particle_strain(*cloths[i]), particle_of_vertex);
+      paint_fit_map(scene.meshes.back(), particle_strain(*cloths[i]), particle_of_vertex[i]);
     }
   }
   render::OffscreenRenderer renderer;

@@ -35,6 +35,17 @@ constexpr double kProximityFraction2 = (1.0 - 1e-9) * (1.0 - 1e-9);
 constexpr double kRestStep2 = 0.5e-3 * 0.5e-3;
 constexpr double kRestDrift2 = 1e-3 * 1e-3;
 
+// A feature's bit in BodyCollider::boundary_ (the face has none).
+std::uint8_t feature_bit(TriangleFeature feature) {
+  return feature == TriangleFeature::kFace
+             ? std::uint8_t{0}
+             : static_cast<std::uint8_t>(1u << (static_cast<int>(feature) - 1));
+}
+constexpr TriangleFeature kEdgeFeatures[] = {TriangleFeature::kEdgeAB, TriangleFeature::kEdgeBC,
+                                             TriangleFeature::kEdgeCA};
+constexpr TriangleFeature kVertexFeatures[] = {TriangleFeature::kVertexA, TriangleFeature::kVertexB,
+                                               TriangleFeature::kVertexC};
+
 Eigen::AlignedBox3d grown(Eigen::AlignedBox3d box, double by) {
   box.min().array() -= by;
   box.max().array() += by;
@@ -137,17 +148,7 @@ BodyCollider::BodyCollider(const TriangleMesh& body, const BodyColliderSettings&
   }
   // Edge pseudonormals: the sum of the two faces' normals (each face's angle
   // at an edge is π; Bærentzen & Aanæs 2005). Edges found by sorting keys.
-  std::vector<std::pair<std::int64_t, int>> edges;  // (key, triangle · 3 + local edge)
-  edges.reserve(3 * n);
-  for (std::size_t t = 0; t < n; ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const std::int64_t u = body_.triangles[t][static_cast<std::size_t>(k)];
-      const std::int64_t v = body_.triangles[t][static_cast<std::size_t>((k + 1) % 3)];
-      edges.emplace_back(std::min(u, v) * (std::int64_t{1} << 32) + std::max(u, v),
-                         static_cast<int>(3 * t) + k);
-    }
-  }
-  std::sort(edges.begin(), edges.end());
+  const std::vector<std::pair<std::int64_t, int>> edges = sorted_edges(body_);
   std::vector<char> boundary_vertex(body_.positions.size(), 0);
   boundary_.assign(n, 0);
   for (std::size_t i = 0; i < edges.size();) {
@@ -163,7 +164,7 @@ BodyCollider::BodyCollider(const TriangleMesh& body, const BodyColliderSettings&
     if (j == i + 1) {  // an edge of one triangle: the surface's boundary
       const auto t = static_cast<std::size_t>(edges[i].second / 3);
       const int k = edges[i].second % 3;
-      boundary_[t] |= static_cast<std::uint8_t>(1u << k);
+      boundary_[t] |= feature_bit(kEdgeFeatures[k]);
       boundary_vertex[static_cast<std::size_t>(body_.triangles[t][static_cast<std::size_t>(k)])] =
           1;
       boundary_vertex[static_cast<std::size_t>(
@@ -175,30 +176,13 @@ BodyCollider::BodyCollider(const TriangleMesh& body, const BodyColliderSettings&
     for (int k = 0; k < 3; ++k) {
       if (boundary_vertex[static_cast<std::size_t>(
               body_.triangles[t][static_cast<std::size_t>(k)])])
-        boundary_[t] |= static_cast<std::uint8_t>(1u << (3 + k));
+        boundary_[t] |= feature_bit(kVertexFeatures[k]);
     }
   }
 }
 
 bool BodyCollider::on_boundary(int triangle, TriangleFeature feature) const {
-  const std::uint8_t bits = boundary_[static_cast<std::size_t>(triangle)];
-  switch (feature) {
-    case TriangleFeature::kFace:
-      return false;
-    case TriangleFeature::kEdgeAB:
-      return (bits & 1u) != 0;
-    case TriangleFeature::kEdgeBC:
-      return (bits & 2u) != 0;
-    case TriangleFeature::kEdgeCA:
-      return (bits & 4u) != 0;
-    case TriangleFeature::kVertexA:
-      return (bits & 8u) != 0;
-    case TriangleFeature::kVertexB:
-      return (bits & 16u) != 0;
-    case TriangleFeature::kVertexC:
-      return (bits & 32u) != 0;
-  }
-  return false;
+  return (boundary_[static_cast<std::size_t>(triangle)] & feature_bit(feature)) != 0;
 }
 
 // The octree's candidates `ids` (with their bounding boxes, when copied beside

@@ -174,8 +174,8 @@ class BodyCollider final : public Collider {
   std::vector<FloatBox> boxes_;                               ///< each triangle's, grown by 1 µm
   std::vector<std::array<Eigen::Vector3d, 3>> edge_normals_;  ///< pseudonormals of ab, bc, ca
   std::vector<Eigen::Vector3d> vertex_normals_;
-  /// Per triangle, the features on the boundary: bits 0-2 the edges ab, bc,
-  /// ca; bits 3-5 the vertices a, b, c. All zero on a closed body.
+  /// Per triangle, the features on the boundary, a bit each (feature_bit:
+  /// TriangleFeature's order). All zero on a closed body.
   std::vector<std::uint8_t> boundary_;
   std::vector<ParticleCache> caches_;  ///< per particle of the cloth being resolved
   std::atomic<std::int64_t> calls_{0}, queries_{0}, hits_{0}, tests_{0}, contacts_{0};

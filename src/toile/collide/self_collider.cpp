@@ -260,7 +260,7 @@ void SelfCollider::find_pairs(std::span<const Eigen::Vector3d> x, int p,
       const int mine = layers_.particle_layer[static_cast<std::size_t>(p)];
       const int theirs = layers_.particle_layer[tri[0]];
       if (mine == theirs && !layers_.within_layers) continue;
-      if (mine != theirs && layers_.prescribed) {
+      if (mine != theirs) {
         const signed char out_side = layers_.outward[static_cast<std::size_t>(t)];
         prescribed = static_cast<signed char>(mine > theirs ? out_side : -out_side);
       }

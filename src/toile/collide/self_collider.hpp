@@ -66,9 +66,6 @@ struct SelfCollisionLayers {
   std::vector<int> particle_layer;   ///< per particle; empty: one layer
   std::vector<signed char> outward;  ///< per triangle
   bool within_layers = true;         ///< false: only contacts between layers (sewing)
-  /// false: sides between layers remembered as within one (while a garment
-  /// is sewn, before its pieces are round the body and `outward` is known).
-  bool prescribed = true;
 };
 
 class SelfCollider {

@@ -228,15 +228,20 @@ void lay_on_the_floor(ClothModel& model, double floor_y, DrapeReport& report) {
                            " particle(s) were placed below the floor: they start on it");
 }
 
-// The draped cloth's measures and the verdict on them.
-void measure_draped(const Garment& garment, const DrapeBody& body, const BodyCollider& collider,
-                    double grid_cm, std::span<const TriangleMesh> surfaces_beneath,
-                    DrapeResult& result) {
+// What every stage measures of its cloth: strain and penetration.
+void measure_cloth(const BodyCollider& collider, DrapeResult& result) {
   DrapeReport& r = result.report;
   measure_strain(result.cloth, result.on_gathered_seam, r);
   r.penetrating_particles = 0;
   r.penetration_max_mm = 0.0;
   measure_penetration(result.cloth, collider, r);
+}
+
+// The draped cloth's quality and contact with the layers beneath, and the
+// verdict on them and on measure_cloth's.
+void judge_draped(const Garment& garment, const DrapeBody& body, double grid_cm,
+                  std::span<const TriangleMesh> surfaces_beneath, DrapeResult& result) {
+  DrapeReport& r = result.report;
   r.quality = measure_drape_quality(garment, result.cloth, grid_cm, body, r.piece_parts);
   measure_layer_contact(result.cloth, surfaces_beneath, r);
   r.verdict = judge_drape(
@@ -360,8 +365,7 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
     const CollisionCounters counters = collider.counters();
     report.collision_tests = counters.triangle_tests;
     report.collision_queries = counters.particle_queries;
-    measure_strain(result.cloth, result.on_gathered_seam, report);
-    measure_penetration(result.cloth, collider, report);
+    measure_cloth(collider, result);
     report.seconds_total = seconds_since(start);
     return std::move(result);
   };
@@ -435,17 +439,18 @@ DrapeResult drape(const Garment& garment, const DrapeBody& body, const DrapeSett
         worn.layers(collider, settings.solver.self_collision_thickness > 0.0);
   }
   Collider* settle_colliders[] = {&collider, &floor};
-  settle(worn.cloth(), beneath.empty() ? fabrics : joined_fabrics(beneath, garment, fabrics),
-         settle_settings, settle_colliders, settings, report);
+  settle(worn.cloth(), joined_fabrics(beneath, garment, fabrics), settle_settings, settle_colliders,
+         settings, report);
   worn.split(beneath, merged.model);
   report.seconds_settle = seconds_since(settle_start);
   DrapeResult done = finish(std::move(merged.model));
   const std::vector<TriangleMesh> rested = layer_surfaces(beneath, collider);
-  measure_draped(garment, body, collider, settings.grid_cm, rested, done);
+  judge_draped(garment, body, settings.grid_cm, rested, done);
   // The layers beneath, moved by this one: measured again where they rest.
   for (std::size_t i = 0; i < beneath.size(); ++i) {
-    measure_draped(*beneath[i].garment, body, collider, beneath[i].settings->grid_cm,
-                   std::span(rested).first(i), *beneath[i].result);
+    measure_cloth(collider, *beneath[i].result);
+    judge_draped(*beneath[i].garment, body, beneath[i].settings->grid_cm,
+                 std::span(rested).first(i), *beneath[i].result);
   }
   return done;
 }

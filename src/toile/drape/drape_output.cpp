@@ -90,10 +90,13 @@ NamedMesh body_mesh(const DrapeBody& body) {
   return out;
 }
 
-std::vector<NamedMesh> garment_meshes(const std::vector<const ClothModel*>& cloths) {
+std::vector<NamedMesh> garment_meshes(const std::vector<const ClothModel*>& cloths,
+                                      std::vector<std::vector<int>>* particle_of_vertex) {
   std::vector<NamedMesh> meshes;
+  if (particle_of_vertex) particle_of_vertex->assign(cloths.size(), {});
   for (std::size_t i = 0; i < cloths.size(); ++i) {
-    meshes.push_back(garment_mesh(*cloths[i]));
+    meshes.push_back(
+        garment_mesh(*cloths[i], particle_of_vertex ? &(*particle_of_vertex)[i] : nullptr));
     if (cloths.size() == 1) break;
     meshes.back().name = "garment_" + std::to_string(i + 1);
     meshes.back().base_colour = kLayerColours[i % std::size(kLayerColours)];

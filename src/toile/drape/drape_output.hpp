@@ -32,8 +32,10 @@ render::SceneMesh scene_mesh(const NamedMesh& named);
 
 /// The garments a body wears, inner first, as meshes (garment_mesh): one
 /// `garment`, or several `garment_1` (the innermost), `garment_2`, …, each in
-/// its own colour.
-std::vector<NamedMesh> garment_meshes(const std::vector<const ClothModel*>& cloths);
+/// its own colour. With `particle_of_vertex`, also each mesh's vertices'
+/// particles (garment_mesh).
+std::vector<NamedMesh> garment_meshes(const std::vector<const ClothModel*>& cloths,
+                                      std::vector<std::vector<int>>* particle_of_vertex = nullptr);
 
 /// Writes the body and its garments (garment_meshes) as glTF binary
 /// (simulation frame: metres, y up, as glTF wants). Atomic; OutputError on

@@ -18,18 +18,7 @@ namespace {
 // triangle's part.
 std::vector<char> consistent_winding(const TriangleMesh& mesh, std::vector<int>& part) {
   const std::size_t n = mesh.triangles.size();
-  // (edge key, triangle · 3 + local edge), sorted: each edge's triangles together.
-  std::vector<std::pair<std::int64_t, int>> edges;
-  edges.reserve(3 * n);
-  for (std::size_t t = 0; t < n; ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const std::int64_t u = mesh.triangles[t][static_cast<std::size_t>(k)];
-      const std::int64_t v = mesh.triangles[t][static_cast<std::size_t>((k + 1) % 3)];
-      edges.emplace_back(std::min(u, v) * (std::int64_t{1} << 32) + std::max(u, v),
-                         static_cast<int>(3 * t) + k);
-    }
-  }
-  std::sort(edges.begin(), edges.end());
+  const std::vector<std::pair<std::int64_t, int>> edges = sorted_edges(mesh);
   // Each triangle's neighbours over a two-triangle edge, with whether the
   // two run the edge the same way (then one must be reversed).
   std::vector<std::vector<std::pair<int, bool>>> across(n);
@@ -198,6 +187,7 @@ void measure_layer_contact(const ClothModel& cloth, std::span<const TriangleMesh
 
 FabricsByPiece joined_fabrics(std::span<const LayerBeneath> beneath, const Garment& garment,
                               const FabricsByPiece& fabrics) {
+  if (beneath.empty()) return fabrics;
   std::vector<FabricProperties> all;
   const auto add = [&](const Garment& g, const FabricsByPiece& f) {
     for (std::size_t k = 0; k < g.pieces.size(); ++k)

@@ -78,7 +78,7 @@ void measure_layer_contact(const ClothModel& cloth, std::span<const TriangleMesh
                            DrapeReport& report);
 
 /// Per piece of the layers beneath and then of `garment` (whose pieces
-/// wear `fabrics`): its fabric.
+/// wear `fabrics`): its fabric; `fabrics` itself without layers.
 FabricsByPiece joined_fabrics(std::span<const LayerBeneath> beneath, const Garment& garment,
                               const FabricsByPiece& fabrics);
 

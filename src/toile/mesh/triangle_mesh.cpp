@@ -1,5 +1,7 @@
 #include "toile/mesh/triangle_mesh.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "toile/error.hpp"
@@ -11,6 +13,21 @@ void append_mesh(TriangleMesh& to, const TriangleMesh& mesh) {
   to.positions.insert(to.positions.end(), mesh.positions.begin(), mesh.positions.end());
   for (const auto& t : mesh.triangles)
     to.triangles.push_back({t[0] + first, t[1] + first, t[2] + first});
+}
+
+std::vector<std::pair<std::int64_t, int>> sorted_edges(const TriangleMesh& mesh) {
+  std::vector<std::pair<std::int64_t, int>> edges;
+  edges.reserve(3 * mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const std::int64_t u = mesh.triangles[t][static_cast<std::size_t>(k)];
+      const std::int64_t v = mesh.triangles[t][static_cast<std::size_t>((k + 1) % 3)];
+      edges.emplace_back(std::min(u, v) * (std::int64_t{1} << 32) + std::max(u, v),
+                         static_cast<int>(3 * t) + k);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  return edges;
 }
 
 Eigen::AlignedBox3d mesh_bounds(const TriangleMesh& mesh) {

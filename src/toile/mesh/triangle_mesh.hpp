@@ -4,7 +4,9 @@
 // counter-clockwise seen from outside.
 
 #include <array>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,6 +30,11 @@ Eigen::AlignedBox3d mesh_bounds(const TriangleMesh& mesh);
 /// Adds `mesh`'s vertices and triangles to `to` (its triangles renumbered
 /// after `to`'s vertices; positions only: normals and uvs are not carried).
 void append_mesh(TriangleMesh& to, const TriangleMesh& mesh);
+
+/// Every triangle's edges as (key, 3 · triangle + k), edge k running from
+/// corner k to corner k + 1, sorted by key (min · 2³² + max of its two
+/// vertices): an edge's triangles lie together.
+std::vector<std::pair<std::int64_t, int>> sorted_edges(const TriangleMesh& mesh);
 
 /// The unit normal of each vertex: the mean of its triangles' normals
 /// weighted by the triangles' corner angles there (Thürmer & Wüthrich 1998,
