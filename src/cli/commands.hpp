@@ -79,6 +79,7 @@ struct DrapeJob {
   ImportOptions import_options;
   Facing facing = Facing::kAuto;
   std::string pattern, garment, fabric;  ///< no pattern: the built-in sample `garment`
+  std::string size;                      ///< the size of a graded pattern (empty: its sample size)
   /// FILE[:GARMENT][@FABRIC], inner first: the layered form (no --pattern).
   std::vector<std::string> layers;
   /// PIECE=FABRIC (LAYER.PIECE=FABRIC with layers): a piece's own fabric.

@@ -136,8 +136,8 @@ LayerSpec parse_layer(const std::string& text) {
 
 // The garment to drape: by name from a pattern file (the first without a
 // name), or a built-in sample drafted to the body's measurements.
-Garment choose_garment(const LayerSpec& spec, CatalogRefs& refs, const DrapeBody& body,
-                       std::vector<std::string>& notes) {
+Garment choose_garment(const LayerSpec& spec, const std::string& size, CatalogRefs& refs,
+                       const DrapeBody& body, std::vector<std::string>& notes) {
   if (spec.pattern.empty()) {
     const Measurements m = body_measurements(body);
     char line[200];
@@ -148,7 +148,15 @@ Garment choose_garment(const LayerSpec& spec, CatalogRefs& refs, const DrapeBody
     return make_sample_garment(
         spec.garment.empty() ? std::string(kDefaultDrapeGarment) : spec.garment, m);
   }
-  PatternFile file = load_pattern_file(refs.file(spec.pattern, catalog::Kind::kStyle));
+  const std::string path = refs.file(spec.pattern, catalog::Kind::kStyle);
+  PatternFile file = load_pattern_file(path);
+  const std::size_t sizes = file.sizes.size();
+  file.keep_size(size, path);
+  for (const std::string& note : file.notes) notes.push_back(note);
+  if (sizes > 1 && size.empty()) {
+    notes.push_back(spec.pattern + ": draped its size " + file.sizes.front() + " of " +
+                    std::to_string(sizes) + " (pick another with --size)");
+  }
   std::vector<Garment>& garments = file.pattern.garments;
   if (spec.garment.empty()) {
     if (garments.size() > 1) {
@@ -263,7 +271,7 @@ std::vector<WornLayer> choose_layers(const DrapeJob& job, const DrapeSettings& s
   std::vector<WornLayer> layers;
   for (const LayerSpec& spec : specs) {
     WornLayer layer;
-    layer.garment = choose_garment(spec, refs, body, notes);
+    layer.garment = choose_garment(spec, job.size, refs, body, notes);
     layer.fabric = !spec.fabric.empty()            ? spec.fabric
                    : !layer.garment.fabric.empty() ? layer.garment.fabric
                                                    : std::string("cotton_shirting");
@@ -445,8 +453,11 @@ Runner add_drape_command(CLI::App& app) {
                   "Landmark side file: landmarks that replace the found ones, or that the body "
                   "lacks")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--pattern", job->pattern, "Pattern file (.cloth or .json), or style:NAME")
+  cmd->add_option("--pattern", job->pattern, "Pattern file (.cloth, .json or .dxf), or style:NAME")
       ->check(existing_file_or_item_ref());
+  cmd->add_option("--size", job->size,
+                  "Size of a graded pattern (a DXF-AAMA file's sizes; its sample size by "
+                  "default)");
   cmd->add_option("--garment", job->garment,
                   "Garment by name: in --pattern, or a built-in sample (" +
                       std::string(kDefaultDrapeGarment) + " by default)");

@@ -1,5 +1,6 @@
 // `toile pattern`: inspect and convert garment patterns (.cloth, Toile's
-// pattern JSON, GarmentCode JSON), and write the built-in sample garments.
+// pattern JSON, GarmentCode JSON, DXF-AAMA/ASTM), and write the built-in
+// sample garments.
 
 #include <algorithm>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "toile/error.hpp"
 #include "toile/pattern/cloth_format.hpp"
+#include "toile/pattern/dxf_aama.hpp"
 #include "toile/pattern/pattern_file.hpp"
 #include "toile/pattern/pattern_json.hpp"
 #include "toile/pattern/sample_garments.hpp"
@@ -23,15 +25,17 @@ namespace {
 
 // The file's kind by its extension; a .json file's content then tells Toile's
 // pattern JSON from GarmentCode's.
-enum class Format { kCloth, kJson };
+enum class Format { kCloth, kJson, kDxf };
 
 // `format` (cloth or json), when given, names an output's format whatever
 // its name (standard output has none).
 Format format_of(const std::string& path, const std::string& format = {}) {
-  const std::string ext = format.empty() ? fs::path(path).extension().string() : "." + format;
+  std::string ext = format.empty() ? fs::path(path).extension().string() : "." + format;
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".cloth") return Format::kCloth;
+  if (ext == ".dxf") return Format::kDxf;
   if (ext != ".json") {
-    throw UsageError(path + ": unknown pattern format (use .cloth or .json" +
+    throw UsageError(path + ": unknown pattern format (use .cloth, .json or .dxf" +
                      (path == "-" ? std::string(", and --format for -") : std::string()) + ")");
   }
   return Format::kJson;
@@ -44,13 +48,18 @@ std::string ratio_text(double ratio) {
   return text;
 }
 
-int run_info(const std::string& path, double grid_cm, bool json) {
+int run_info(const std::string& path, const std::string& size, double grid_cm, bool json) {
   format_of(path);  // an unknown extension is a usage error (exit code 2)
-  const PatternFile loaded = load_pattern_file(path);
+  PatternFile loaded = load_pattern_file(path);
+  const std::vector<std::string> sizes = loaded.sizes;
+  loaded.keep_size(size, path);
   const double h = loaded.cloth ? loaded.cloth->grid_cm : grid_cm;
   nlohmann::json out;
   out["file"] = path;
   out["grid_cm"] = h;
+  out["sizes"] = sizes;
+  out["size"] = loaded.pattern.garments.empty() ? "" : loaded.pattern.garments.front().size;
+  out["notes"] = loaded.notes;
   out["garments"] = loaded.pattern.garments.size();
   out["pieces"] = nlohmann::json::array();
   out["seam_list"] = nlohmann::json::array();
@@ -78,7 +87,12 @@ int run_info(const std::string& path, double grid_cm, bool json) {
                                {"area_cm2", outline_area(p.outline)},
                                {"particles", mesh.positions.size()},
                                {"springs", mesh.springs.size()},
-                               {"triangles", mesh.triangles.size()}});
+                               {"triangles", mesh.triangles.size()},
+                               {"notches", p.notches.size()},
+                               {"quantity", p.quantity},
+                               {"quantity_mirrored", p.quantity_mirrored},
+                               {"material", p.material},
+                               {"cut_on_sew_line", !p.cut_outline.empty()}});
       particles += mesh.positions.size();
       springs += mesh.springs.size();
     }
@@ -111,6 +125,12 @@ int run_info(const std::string& path, double grid_cm, bool json) {
   }
   std::printf("%s: %zu garment(s), grid %.3g cm, %zu particles, %zu springs\n", path.c_str(),
               loaded.pattern.garments.size(), h, particles, springs);
+  if (!sizes.empty()) {
+    std::string all;
+    for (const std::string& s : sizes) all += " " + s;
+    std::printf("sizes:%s (shown: %s)\n", all.c_str(), out["size"].get<std::string>().c_str());
+  }
+  for (const std::string& note : loaded.notes) std::printf("note: %s\n", note.c_str());
   std::printf("%-18s %-16s %9s %9s %10s %9s %8s\n", "garment", "piece", "width cm", "height cm",
               "area cm2", "particles", "springs");
   for (const auto& p : out["pieces"]) {
@@ -139,7 +159,13 @@ int run_info(const std::string& path, double grid_cm, bool json) {
 }
 
 void save_any(const Pattern& pattern, const fs::path& out, Format format, double grid_cm) {
-  if (format == Format::kCloth) {
+  if (format == Format::kDxf) {
+    std::vector<std::string> dropped;
+    save_dxf_aama(pattern.garments, out, &dropped);
+    for (const std::string& d : dropped) {
+      std::fprintf(stderr, "not in DXF-AAMA, left out: %s\n", d.c_str());
+    }
+  } else if (format == Format::kCloth) {
     ClothFile f;
     f.grid_cm = grid_cm;
     for (const Garment& g : pattern.garments) {
@@ -156,12 +182,14 @@ void save_any(const Pattern& pattern, const fs::path& out, Format format, double
 }
 
 int run_convert(const std::string& in, const std::string& out, const std::string& format,
-                double grid_cm) {
+                const std::string& size, double grid_cm) {
   // The readers have validated the garments; seams may differ in length on
   // purpose (gathers), which `info` reports.
   format_of(in);  // an unknown extension is a usage error (exit code 2)
   const Format out_format = format_of(out, format);
-  const PatternFile loaded = load_pattern_file(in);
+  PatternFile loaded = load_pattern_file(in);
+  if (!size.empty()) loaded.keep_size(size, in);
+  for (const std::string& note : loaded.notes) std::fprintf(stderr, "note: %s\n", note.c_str());
   const fs::path target = output_path(out);
   if (loaded.cloth && out_format == Format::kCloth) {
     save_cloth(*loaded.cloth, target);  // .cloth to .cloth: the file as it is
@@ -193,7 +221,7 @@ int run_samples(const std::string& dir, double grid_cm) {
 
 Runner add_pattern_command(CLI::App& app) {
   struct Options {
-    std::string file, out, format, dir = "data/garments";
+    std::string file, out, format, size, dir = "data/garments";
     double grid_cm = 2.0;
     bool json = false;
   };
@@ -202,18 +230,23 @@ Runner add_pattern_command(CLI::App& app) {
   cmd->require_subcommand(1);
   CLI::App* info = cmd->add_subcommand(
       "info", "Garments, pieces (size, area, particles, springs), seams and constraint points");
-  info->add_option("file", o->file, ".cloth, Toile pattern JSON or GarmentCode JSON")->required();
+  info->add_option("file", o->file, ".cloth, Toile pattern JSON, GarmentCode JSON or DXF-AAMA")
+      ->required();
   info->add_option("--grid-cm", o->grid_cm, "Grid spacing for the particle counts")
       ->check(CLI::Range(0.1, 50.0))
       ->capture_default_str();
   info->add_flag("--json", o->json, "JSON output for scripts");
+  info->add_option("--size", o->size, "Size of a graded pattern (its sample size by default)");
   CLI::App* convert =
-      cmd->add_subcommand("convert", ".cloth <-> pattern JSON; GarmentCode JSON -> either");
+      cmd->add_subcommand("convert", ".cloth, pattern JSON, DXF-AAMA each way; GarmentCode -> any");
   convert->add_option("in", o->file, "Input pattern")->required();
-  convert->add_option("out", o->out, "Output: .cloth or .json (Toile pattern JSON), or -")
+  convert->add_option("out", o->out, "Output: .cloth, .json (Toile pattern JSON) or .dxf, or -")
       ->required();
-  convert->add_option("--format", o->format, "Output format whatever its name: cloth or json")
-      ->check(CLI::IsMember({"cloth", "json"}));
+  convert
+      ->add_option("--format", o->format,
+                   "Output format whatever its name: cloth, json or dxf (DXF-AAMA)")
+      ->check(CLI::IsMember({"cloth", "json", "dxf"}));
+  convert->add_option("--size", o->size, "Only this size of a graded pattern (all by default)");
   convert->add_option("--grid-cm", o->grid_cm, "Grid spacing when writing .cloth")
       ->check(CLI::Range(0.1, 50.0))
       ->capture_default_str();
@@ -224,8 +257,8 @@ Runner add_pattern_command(CLI::App& app) {
       ->check(CLI::Range(0.1, 50.0))
       ->capture_default_str();
   return [o, info, convert, samples] {
-    if (info->parsed()) return run_info(o->file, o->grid_cm, o->json);
-    if (convert->parsed()) return run_convert(o->file, o->out, o->format, o->grid_cm);
+    if (info->parsed()) return run_info(o->file, o->size, o->grid_cm, o->json);
+    if (convert->parsed()) return run_convert(o->file, o->out, o->format, o->size, o->grid_cm);
     if (samples->parsed()) return run_samples(o->dir, o->grid_cm);
     return 2;
   };

@@ -177,6 +177,7 @@ void FittingWorkspace::open_garment(const std::string& file_or_sample) {
   }
   try {
     PatternFile file = load_pattern_file(file_or_sample);
+    file.keep_size({}, file_or_sample);  // a graded pattern's sample size
     const Garment& g = file.pattern.garments.at(0);
     set_garment(g, QString::fromStdString(g.name.empty() ? fs::path(file_or_sample).stem().string()
                                                          : g.name));

@@ -267,6 +267,7 @@ std::optional<GarmentTexture> PatternWorkspace::texture_of(const std::string& pi
 bool PatternWorkspace::open_file(const fs::path& file) {
   try {
     PatternFile loaded = load_pattern_file(file);
+    loaded.keep_size({}, file.string());  // a graded pattern's sample size
     if (loaded.cloth) set_grid_cm(loaded.cloth->grid_cm);
     Garment g = std::move(loaded.pattern.garments.at(0));
     if (g.name.empty()) g.name = file.stem().string();

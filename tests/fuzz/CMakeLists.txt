@@ -8,7 +8,7 @@ target_include_directories(toile_fuzz_entries PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(toile_fuzz_entries PUBLIC toile_cli PRIVATE toile_warnings)
 
 if(TOILE_FUZZ)
-  foreach(entry mapping_xml cloth pattern_json garmentcode mesh image cli_args)
+  foreach(entry mapping_xml cloth pattern_json garmentcode dxf mesh image cli_args)
     add_executable(fuzz_${entry} fuzz_target.cpp)
     target_compile_definitions(fuzz_${entry} PRIVATE TOILE_FUZZ_ENTRY=${entry})
     target_link_libraries(fuzz_${entry} PRIVATE toile_fuzz_entries toile_warnings)

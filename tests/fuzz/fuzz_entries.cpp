@@ -14,6 +14,7 @@
 #include "toile/mapping/document.hpp"
 #include "toile/mesh/mesh_io.hpp"
 #include "toile/pattern/cloth_format.hpp"
+#include "toile/pattern/dxf_aama.hpp"
 #include "toile/pattern/garmentcode.hpp"
 #include "toile/pattern/pattern_json.hpp"
 
@@ -61,6 +62,18 @@ std::string pattern_json(Bytes data) {
 
 std::string garmentcode(Bytes data) {
   return refusing_bad_input([&] { (void)import_garmentcode(text(data), "fuzz.json"); });
+}
+
+std::string dxf(Bytes data) {
+  return refusing_bad_input([&] {
+    const DxfPattern p = parse_dxf_aama(text(data), "fuzz.dxf");
+    // What `pattern convert` does next: every size written back out.
+    try {
+      (void)dxf_aama_text(p.sizes);
+    } catch (const OutputError&) {
+      // Sizes the writer refuses (two blocks of one size and name): said, not a bug.
+    }
+  });
 }
 
 std::string mesh(Bytes data) {
@@ -122,8 +135,13 @@ std::string cli_args(Bytes data) {
 
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> all = {
-      {"mapping_xml", mapping_xml}, {"cloth", cloth}, {"pattern_json", pattern_json},
-      {"garmentcode", garmentcode}, {"mesh", mesh},   {"image", image},
+      {"mapping_xml", mapping_xml},
+      {"cloth", cloth},
+      {"pattern_json", pattern_json},
+      {"garmentcode", garmentcode},
+      {"dxf", dxf},
+      {"mesh", mesh},
+      {"image", image},
       {"cli_args", cli_args},
   };
   return all;

@@ -22,6 +22,7 @@ std::string mapping_xml(Bytes data);   ///< parse_mapping_document + validate_ma
 std::string cloth(Bytes data);         ///< parse_cloth, then the garments it holds
 std::string pattern_json(Bytes data);  ///< parse_pattern_json
 std::string garmentcode(Bytes data);   ///< import_garmentcode
+std::string dxf(Bytes data);           ///< parse_dxf_aama, then writing what it read
 std::string mesh(Bytes data);          ///< import_mesh (Assimp), OBJ or glTF by the first byte
 std::string image(Bytes data);     ///< sniff_image_size + decode_image, as the catalog reads images
 std::string cli_args(Bytes data);  ///< `toile map` / `toile drape` option parsing, NUL-separated

@@ -14,6 +14,8 @@
 
 #include "toile/mapping/sample_scene.hpp"
 #include "toile/mesh/mesh_io.hpp"
+#include "toile/pattern/dxf_aama.hpp"
+#include "toile/pattern/sample_garments.hpp"
 
 namespace fs = std::filesystem;
 
@@ -44,6 +46,10 @@ int main(int argc, char** argv) {
   fs::create_directories(dir / "mesh");
   toile::write_obj(dir / "mesh" / "box.obj", {&box, 1});
   toile::write_glb(dir / "mesh" / "box.glb", {&box, 1});
+
+  for (const std::string& name : toile::sample_garment_names()) {
+    write(dir / "dxf" / (name + ".dxf"), toile::dxf_aama_text({toile::make_sample_garment(name)}));
+  }
 
   fs::create_directories(dir / "image");
   cv::Mat small;

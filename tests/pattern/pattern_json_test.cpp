@@ -24,6 +24,7 @@ Garment full_garment() {
   g.name = "wrap \"top\" — ü";
   g.fabric = "cotton/jersey~1";
   g.placed_for = "garmentcode";
+  g.size = "38/M";
   Piece front;
   front.name = "front";
   front.outline = {{0, 0}, {40.1, 0}, {40.1, 1.0 / 3.0}, {40.1, 60}, {0, 60}};
@@ -39,6 +40,14 @@ Garment full_garment() {
   back.side = PieceSide::kBack;
   back.grain_deg = -45;
   back.edges = {{"side", {1, 2}}};
+  back.notches = {{{40.1, 30}, 180, NotchKind::kSlit, 0, 0},
+                  {{1.0 / 3, 0}, -90, NotchKind::kCastle, 0.6, 1e-3}};
+  back.internal_lines = {{{10, 10}, {10, 50}}, {{5, 5}, {6, 6}, {7, 5}}};
+  back.drill_holes = {{20, 40}};
+  back.cut_outline = {{-1, -1}, {41.1, -1}, {41.1, 61}, {-1, 61}};
+  back.quantity = 2;
+  back.quantity_mirrored = 1;
+  back.material = "lining — Bemberg";
   back.arrangement = Arrangement{"back", PieceSide::kBack, Vec3::Zero(), 0.0};
   g.pieces = {front, back};
   g.seams = {{"side", {"front", {1, 3}}, {"back", {1, 2}}, false},
@@ -233,8 +242,8 @@ TEST(PatternJson, TheHeaderIsChecked) {
   EXPECT_NE(pattern_json_error(R"({"format": "toile-cloth", "version": 1, "garments": []})")
                 .find("at /format: expected \"toile-pattern\", got the string \"toile-cloth\""),
             std::string::npos);
-  EXPECT_NE(pattern_json_error(R"({"format": "toile-pattern", "version": 2, "garments": []})")
-                .find("at /version: unsupported toile-pattern version 2"),
+  EXPECT_NE(pattern_json_error(R"({"format": "toile-pattern", "version": 3, "garments": []})")
+                .find("at /version: unsupported toile-pattern version 3"),
             std::string::npos);
   EXPECT_NE(pattern_json_error(
                 R"({"format": "toile-pattern", "version": 1, "units": "mm", "garments": []})")
@@ -270,8 +279,13 @@ TEST(PatternJson, TheTextIsTheDocumentedLayout) {
   p.garments = {minimal_garment()};
   const nlohmann::json j = nlohmann::json::parse(pattern_to_json(p));
   EXPECT_EQ(j["format"], "toile-pattern");
-  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["version"], 1);  // nothing of version 2's
   EXPECT_EQ(j["units"], "cm");
+  Pattern marked = p;
+  marked.garments[0].pieces[0].notches = {{{1, 0.5}, 0, NotchKind::kU, 0, 0}};
+  const nlohmann::json m = nlohmann::json::parse(pattern_to_json(marked));
+  EXPECT_EQ(m["version"], 2);
+  EXPECT_EQ(m["garments"][0]["pieces"][0]["notches"][0]["kind"], "u");
   EXPECT_EQ(j["garments"][0]["pieces"][0]["outline"][2], nlohmann::json::array({1.0, 1.0}));
   // Points are written one per line.
   EXPECT_NE(

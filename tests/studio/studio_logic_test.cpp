@@ -401,9 +401,13 @@ TEST(PieceFabrics, SwatchesDominantFabricAndTheSideFile) {
   EXPECT_THROW(preset_swatch("tweed"), InputError);
 
   Garment g;
-  g.pieces.push_back({"small", {{0, 0}, {10, 0}, {10, 10}}, PieceSide::kFront, 0, {}, {}, {}, {}});
-  g.pieces.push_back(
-      {"large", {{0, 0}, {50, 0}, {50, 50}, {0, 50}}, PieceSide::kBack, 0, {}, {}, {}, {}});
+  Piece small, large;
+  small.name = "small";
+  small.outline = {{0, 0}, {10, 0}, {10, 10}};
+  large.name = "large";
+  large.outline = {{0, 0}, {50, 0}, {50, 50}, {0, 50}};
+  large.side = PieceSide::kBack;
+  g.pieces = {small, large};
   EXPECT_TRUE(piece_physics(g, {}).empty());
   // Only the pieces of the garment, each with its preset's physics.
   const auto physics = piece_physics(g, {{"large", "denim"}, {"gone", "silk_charmeuse"}});

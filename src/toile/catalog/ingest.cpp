@@ -109,6 +109,7 @@ FileBytes read_style_file(const fs::path& path, StyleData& style) {
   const PatternFile pattern = load_pattern_file(path);
   FileBytes f = read_whole(path);
   style.format = f.ext == ".cloth"                 ? "cloth"
+                 : f.ext == ".dxf"                 ? "dxf-aama"
                  : looks_like_garmentcode(f.bytes) ? "garmentcode"
                                                    : "pattern-json";
   style.pieces.clear();

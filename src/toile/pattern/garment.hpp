@@ -46,6 +46,19 @@ struct Arrangement {
   friend bool operator==(const Arrangement&, const Arrangement&) = default;
 };
 
+/// The kinds of notch a pattern maker cuts: a plain slit (DXF-AAMA layer 4)
+/// or, as ASTM D6673 adds on layers 80–83, a T, castle, check or U notch.
+enum class NotchKind { kSlit, kT, kCastle, kCheck, kU };
+
+/// A notch: a short cut into the seam allowance where pieces must meet.
+struct Notch {
+  Vec2 at_cm = Vec2::Zero();  ///< on (or at) the outline
+  double angle_deg = 0.0;     ///< the cut's direction, degrees counter-clockwise from +x
+  NotchKind kind = NotchKind::kSlit;
+  double depth_cm = 0.0, width_cm = 0.0;  ///< 0: not given
+  friend bool operator==(const Notch&, const Notch&) = default;
+};
+
 struct Piece {
   std::string name;
   /// Closed polygon in cm, counter-clockwise seen from the piece's right
@@ -59,6 +72,17 @@ struct Piece {
   /// cm, XYZ Euler rotation in degrees), kept so the piece can start where
   /// its author put it.
   std::optional<Vec3> translation_cm, rotation_deg;
+  // What a pattern maker's file carries besides the outline (DXF-AAMA:
+  // docs/formats/dxf-aama.md); the drape does not use them.
+  std::vector<Notch> notches;
+  std::vector<std::vector<Vec2>> internal_lines;  ///< open polylines drawn on the piece (cm)
+  std::vector<Vec2> drill_holes;                  ///< cm
+  /// The cut line, when the outline is the sew line inside it (the seam
+  /// allowance between them); empty when the outline is cut as it is.
+  std::vector<Vec2> cut_outline;
+  int quantity = 1;           ///< pieces cut as drawn
+  int quantity_mirrored = 0;  ///< pieces cut face down (the other side's piece)
+  std::string material;       ///< the fabric the piece is cut from, as its file names it
   friend bool operator==(const Piece&, const Piece&) = default;
 };
 
@@ -104,6 +128,9 @@ struct Garment {
   /// drape/reference_bodies.hpp), carried from it onto the body being
   /// dressed; empty when the placement is in the dressed body's own frame.
   std::string placed_for;
+  /// The size this garment is cut in (a pattern file with graded sizes
+  /// holds one garment per size); empty when unsized.
+  std::string size;
 
   const Piece* find_piece(const std::string& name) const;
   friend bool operator==(const Garment&, const Garment&) = default;

@@ -62,9 +62,58 @@ Arrangement read_arrangement(const JsonValue& v) {
   return a;
 }
 
+constexpr const char* kNotchKinds[] = {"slit", "t", "castle", "check", "u"};
+
+Notch read_notch(const JsonValue& v) {
+  v.object({"at_cm", "angle_deg", "kind", "depth_cm", "width_cm"});
+  Notch n;
+  n.at_cm = v.get("at_cm", "the notch's point [x, y] (cm)").vec2(kPoint, kLengthCm);
+  if (const auto a = v.find("angle_deg")) n.angle_deg = a->number(kAngleDeg);
+  if (const auto k = v.find("kind")) {
+    const auto* kind = std::find(std::begin(kNotchKinds), std::end(kNotchKinds), k->string());
+    k->expect(kind != std::end(kNotchKinds), "\"slit\", \"t\", \"castle\", \"check\" or \"u\"");
+    n.kind = static_cast<NotchKind>(kind - std::begin(kNotchKinds));
+  }
+  if (const auto d = v.find("depth_cm")) n.depth_cm = d->number(kRadiusCm);
+  if (const auto w = v.find("width_cm")) n.width_cm = w->number(kRadiusCm);
+  return n;
+}
+
+std::vector<Vec2> read_points(const JsonValue& v, const std::string& what) {
+  std::vector<Vec2> points;
+  for (const JsonValue& pt : v.elements(what)) points.push_back(pt.vec2(kPoint, kLengthCm));
+  return points;
+}
+
+// What a pattern maker's file carries besides the outline (version 2).
+void read_marks(const JsonValue& v, Piece& p) {
+  if (const auto n = v.find("notches")) {
+    for (const JsonValue& e : n->elements("an array of notches {at_cm, …}")) {
+      p.notches.push_back(read_notch(e));
+    }
+  }
+  if (const auto lines = v.find("internal_lines")) {
+    for (const JsonValue& l : lines->elements("an array of polylines")) {
+      p.internal_lines.push_back(read_points(l, "a polyline: an array of [x, y] points (cm)"));
+    }
+  }
+  if (const auto d = v.find("drill_holes")) {
+    p.drill_holes = read_points(*d, "an array of [x, y] points (cm)");
+  }
+  if (const auto c = v.find("cut_outline")) {
+    p.cut_outline = read_points(*c, "the cut line: an array of [x, y] points (cm)");
+  }
+  if (const auto q = v.find("quantity")) p.quantity = q->index("the pieces cut, a whole number");
+  if (const auto q = v.find("quantity_mirrored")) {
+    p.quantity_mirrored = q->index("the pieces cut face down, a whole number");
+  }
+  if (const auto m = v.find("material")) p.material = m->string();
+}
+
 Piece read_piece(const JsonValue& v) {
   v.object({"name", "side", "grain_deg", "outline", "edges", "arrangement", "translation_cm",
-            "rotation_deg"});
+            "rotation_deg", "notches", "internal_lines", "drill_holes", "cut_outline", "quantity",
+            "quantity_mirrored", "material"});
   Piece p;
   p.name = v.get("name", "the piece's name (a string)").string();
   if (const auto s = v.find("side")) p.side = read_side(*s);
@@ -81,6 +130,7 @@ Piece read_piece(const JsonValue& v) {
   if (const auto a = v.find("arrangement")) p.arrangement = read_arrangement(*a);
   if (const auto t = v.find("translation_cm")) p.translation_cm = t->vec3(kVector, kLengthCm);
   if (const auto r = v.find("rotation_deg")) p.rotation_deg = r->vec3(kVector, kAngleDeg);
+  read_marks(v, p);
   return p;
 }
 
@@ -109,9 +159,10 @@ ConstraintPoint read_constraint(const JsonValue& v) {
 }
 
 Garment read_garment(const JsonValue& v) {
-  v.object({"name", "fabric", "placed_for", "pieces", "seams", "constraints"});
+  v.object({"name", "size", "fabric", "placed_for", "pieces", "seams", "constraints"});
   Garment g;
   g.name = v.get("name", "the garment's name (a string)").string();
+  if (const auto s = v.find("size")) g.size = s->string();
   if (const auto f = v.find("fabric")) g.fabric = f->string();
   if (const auto b = v.find("placed_for")) g.placed_for = b->string();
   for (const JsonValue& p : v.get("pieces", "an array of pieces").elements("an array of pieces")) {
@@ -140,6 +191,36 @@ const char* to_json(PieceSide side) {
   return side == PieceSide::kBack ? "back" : "front";
 }
 
+ordered_json to_json(const std::vector<Vec2>& points) {
+  ordered_json j = ordered_json::array();
+  for (const Vec2& v : points) j.push_back(to_json(v));
+  return j;
+}
+
+// Written only where a piece has them, so patterns without stay as they were.
+void write_marks(const Piece& p, ordered_json& j) {
+  if (!p.notches.empty()) {
+    j["notches"] = ordered_json::array();
+    for (const Notch& n : p.notches) {
+      ordered_json notch = {{"at_cm", to_json(n.at_cm)},
+                            {"angle_deg", n.angle_deg},
+                            {"kind", kNotchKinds[static_cast<int>(n.kind)]}};
+      if (n.depth_cm != 0) notch["depth_cm"] = n.depth_cm;
+      if (n.width_cm != 0) notch["width_cm"] = n.width_cm;
+      j["notches"].push_back(notch);
+    }
+  }
+  if (!p.internal_lines.empty()) {
+    j["internal_lines"] = ordered_json::array();
+    for (const auto& line : p.internal_lines) j["internal_lines"].push_back(to_json(line));
+  }
+  if (!p.drill_holes.empty()) j["drill_holes"] = to_json(p.drill_holes);
+  if (!p.cut_outline.empty()) j["cut_outline"] = to_json(p.cut_outline);
+  if (p.quantity != 1) j["quantity"] = p.quantity;
+  if (p.quantity_mirrored != 0) j["quantity_mirrored"] = p.quantity_mirrored;
+  if (!p.material.empty()) j["material"] = p.material;
+}
+
 ordered_json to_json(const Piece& p) {
   ordered_json j;
   j["name"] = p.name;
@@ -160,6 +241,7 @@ ordered_json to_json(const Piece& p) {
   }
   if (p.translation_cm) j["translation_cm"] = to_json(*p.translation_cm);
   if (p.rotation_deg) j["rotation_deg"] = to_json(*p.rotation_deg);
+  write_marks(p, j);
   return j;
 }
 
@@ -170,6 +252,7 @@ ordered_json to_json(const SeamSide& s) {
 ordered_json to_json(const Garment& g) {
   ordered_json j;
   j["name"] = g.name;
+  if (!g.size.empty()) j["size"] = g.size;
   j["fabric"] = g.fabric;
   if (!g.placed_for.empty()) j["placed_for"] = g.placed_for;
   j["pieces"] = ordered_json::array();
@@ -280,7 +363,16 @@ Pattern load_pattern_json(const std::filesystem::path& path) {
 std::string pattern_to_json(const Pattern& pattern) {
   ordered_json doc;
   doc["format"] = kFormatName;
-  doc["version"] = kPatternJsonVersion;
+  // Version 1 readers refuse keys they do not know: a pattern without sizes,
+  // notches or the other marks is written as version 1.
+  const bool marks = std::any_of(pattern.garments.begin(), pattern.garments.end(), [](auto& g) {
+    return !g.size.empty() || std::any_of(g.pieces.begin(), g.pieces.end(), [](const Piece& p) {
+      ordered_json j;
+      write_marks(p, j);
+      return !j.empty();
+    });
+  });
+  doc["version"] = marks ? kPatternJsonVersion : 1;
   doc["units"] = "cm";
   doc["garments"] = ordered_json::array();
   for (const Garment& g : pattern.garments) doc["garments"].push_back(to_json(g));

@@ -11,8 +11,9 @@
 
 namespace toile {
 
-/// The version this Toile writes and the newest it reads.
-inline constexpr int kPatternJsonVersion = 1;
+/// The newest version this Toile reads and writes; a pattern without
+/// version 2's keys (sizes, notches and the other marks) is written as 1.
+inline constexpr int kPatternJsonVersion = 2;
 
 /// Parses a pattern file's text. `name` (usually the file path) starts every
 /// message. Throws InputError naming the place by its JSON pointer
