@@ -102,6 +102,82 @@ TEST(ClothFormat, ConversionKeepsParticlesSeamsAndLengths) {
   }
 }
 
+// The same particles, sewing and constraints; the places to 1e-9 cm (a
+// .cloth holds a node as an offset from its grid point, which can move its
+// last bits).
+void expect_same_cloth(const ClothGarment& a, const ClothGarment& b) {
+  ASSERT_EQ(a.pieces.size(), b.pieces.size());
+  for (std::size_t k = 0; k < a.pieces.size(); ++k) {
+    const ClothPiece& p = a.pieces[k];
+    const ClothPiece& q = b.pieces[k];
+    EXPECT_EQ(p.spans, q.spans) << p.name;
+    ASSERT_EQ(p.corrections.size(), q.corrections.size()) << p.name;
+    for (std::size_t c = 0; c < p.corrections.size(); ++c) {
+      EXPECT_EQ(p.corrections[c].x, q.corrections[c].x);
+      EXPECT_EQ(p.corrections[c].y, q.corrections[c].y);
+      EXPECT_NEAR(p.corrections[c].dx, q.corrections[c].dx, 1e-9);
+      EXPECT_NEAR(p.corrections[c].dy, q.corrections[c].dy, 1e-9);
+    }
+  }
+  EXPECT_EQ(a.sewings, b.sewings);
+  EXPECT_EQ(a.constraints, b.constraints);
+  EXPECT_EQ(a.arrangements, b.arrangements);
+}
+
+void expect_same_garment(const Garment& a, const Garment& b) {
+  ASSERT_EQ(a.pieces.size(), b.pieces.size());
+  for (std::size_t k = 0; k < a.pieces.size(); ++k) {
+    ASSERT_EQ(a.pieces[k].outline.size(), b.pieces[k].outline.size()) << a.pieces[k].name;
+    for (std::size_t v = 0; v < a.pieces[k].outline.size(); ++v) {
+      EXPECT_LE((a.pieces[k].outline[v] - b.pieces[k].outline[v]).norm(), 1e-9);
+    }
+  }
+  EXPECT_EQ(a.seams, b.seams);
+  ASSERT_EQ(a.constraints.size(), b.constraints.size());
+  for (std::size_t k = 0; k < a.constraints.size(); ++k) {
+    EXPECT_LE((a.constraints[k].point_cm - b.constraints[k].point_cm).norm(), 1e-9);
+  }
+}
+
+// The garment with every piece turned and moved off the grid, so its
+// outlines cross the grid lines anywhere.
+Garment turned(Garment g, double degrees, const Vec2& shift) {
+  const double a = degrees * M_PI / 180.0;
+  for (Piece& p : g.pieces) {
+    for (Vec2& v : p.outline) {
+      v = Vec2(std::cos(a) * v.x() - std::sin(a) * v.y(),
+               std::sin(a) * v.x() + std::cos(a) * v.y()) +
+          shift;
+    }
+  }
+  for (ConstraintPoint& c : g.constraints) {
+    c.point_cm = Vec2(std::cos(a) * c.point_cm.x() - std::sin(a) * c.point_cm.y(),
+                      std::sin(a) * c.point_cm.x() + std::cos(a) * c.point_cm.y()) +
+                 shift;
+  }
+  return g;
+}
+
+TEST(ClothFormat, ConvertingTwiceGivesWhatConvertingOnceGives) {
+  for (const std::string& name : sample_garment_names()) {
+    // The default grid and a coarser one; 1 cm (four times the particles)
+    // for one garment.
+    for (const double h : {name == "tshirt" ? 1.0 : 2.0, 3.0}) {
+      for (const Garment& g :
+           {make_sample_garment(name), turned(make_sample_garment(name), 17.0, Vec2(0.31, 0.77)),
+            turned(make_sample_garment(name), -40.0, Vec2(-5.5, 2.25))}) {
+        SCOPED_TRACE(name + " at " + std::to_string(h) + " cm");
+        // Pattern → .cloth → pattern → .cloth → pattern.
+        const ClothGarment once = garment_to_cloth(g, h);
+        const Garment read_once = cloth_to_garment(once, h);
+        const ClothGarment twice = garment_to_cloth(read_once, h);
+        expect_same_cloth(twice, once);
+        expect_same_garment(cloth_to_garment(twice, h), read_once);
+      }
+    }
+  }
+}
+
 TEST(ClothFormat, ErrorsNameTheLineAndWhatWasExpected) {
   EXPECT_NE(error_of("toile-cloth 9\n1\n").find("g.cloth:1: unsupported .cloth version 9"),
             std::string::npos);

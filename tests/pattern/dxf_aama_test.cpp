@@ -257,7 +257,7 @@ void expect_same_points(const std::vector<Vec2>& a, const std::vector<Vec2>& b,
                         const std::string& what, double tolerance_cm) {
   ASSERT_EQ(a.size(), b.size()) << what;
   for (std::size_t k = 0; k < a.size(); ++k) {
-    EXPECT_LT((a[k] - b[k]).norm(), tolerance_cm) << what << " point " << k;
+    EXPECT_LE((a[k] - b[k]).norm(), tolerance_cm) << what << " point " << k;
   }
 }
 
@@ -280,7 +280,7 @@ void expect_same_geometry(const Garment& a, const Garment& b, double tolerance_c
     }
     ASSERT_EQ(p.notches.size(), q.notches.size()) << what;
     for (std::size_t n = 0; n < p.notches.size(); ++n) {
-      EXPECT_LT((p.notches[n].at_cm - q.notches[n].at_cm).norm(), tolerance_cm) << what;
+      EXPECT_LE((p.notches[n].at_cm - q.notches[n].at_cm).norm(), tolerance_cm) << what;
       EXPECT_EQ(p.notches[n].kind, q.notches[n].kind) << what;
     }
     EXPECT_NEAR(p.grain_deg, q.grain_deg, 1e-6) << what;
@@ -290,18 +290,18 @@ void expect_same_geometry(const Garment& a, const Garment& b, double tolerance_c
   }
 }
 
-// What DXF-AAMA carries is read back as it was written (to 1e-9 cm: mm
-// and back is not always bit for bit).
+// What DXF-AAMA carries is read back exactly as it was written (the grain
+// as an angle of a line, to 1e-9 degrees).
 void expect_same_pieces(const Garment& a, const Garment& b) {
-  expect_same_geometry(a, b, 1e-9);
+  expect_same_geometry(a, b, 0.0);
   if (a.pieces.size() != b.pieces.size()) return;
   for (std::size_t k = 0; k < a.pieces.size(); ++k) {
     const Piece& p = a.pieces[k];
     const Piece& q = b.pieces[k];
     for (std::size_t n = 0; n < std::min(p.notches.size(), q.notches.size()); ++n) {
       EXPECT_DOUBLE_EQ(p.notches[n].angle_deg, q.notches[n].angle_deg);
-      EXPECT_NEAR(p.notches[n].depth_cm, q.notches[n].depth_cm, 1e-12);
-      EXPECT_NEAR(p.notches[n].width_cm, q.notches[n].width_cm, 1e-12);
+      EXPECT_EQ(p.notches[n].depth_cm, q.notches[n].depth_cm);
+      EXPECT_EQ(p.notches[n].width_cm, q.notches[n].width_cm);
     }
     EXPECT_NEAR(p.grain_deg, q.grain_deg, 1e-9) << p.name;
     EXPECT_EQ(p.quantity, q.quantity);

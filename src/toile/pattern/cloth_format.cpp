@@ -11,6 +11,7 @@
 
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
+#include "toile/pattern/cloth_nodes.hpp"
 
 namespace toile {
 namespace {
@@ -394,6 +395,35 @@ GridNodes cloth_piece_nodes(const ClothPiece& piece, double grid_cm) {
   return nodes;
 }
 
+namespace {
+
+// A piece's stored nodes as .cloth spans and corrections.
+ClothPiece stored_piece(const std::string& name, const GridNodes& nodes, double h) {
+  ClothPiece p;
+  p.name = name;
+  std::vector<std::pair<std::array<int, 2>, Vec2>> by_row;  // (y, x), offset
+  for (const auto& [key, node] : nodes) {
+    p.width = std::max(p.width, key.first + 1);
+    p.height = std::max(p.height, key.second + 1);
+    by_row.push_back(
+        {{key.second, key.first}, node.position - Vec2(key.first * h, key.second * h)});
+  }
+  std::sort(by_row.begin(), by_row.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [yx, d] : by_row) {
+    const auto [y, x] = yx;
+    if (!p.spans.empty() && p.spans.back().y == y && p.spans.back().x2 == x - 1) {
+      p.spans.back().x2 = x;
+    } else {
+      p.spans.push_back({y, x, x});
+    }
+    if (d.squaredNorm() > 0) p.corrections.push_back({y, x, d.x(), d.y(), 0.0});
+  }
+  return p;
+}
+
+}  // namespace
+
 ClothGarment garment_to_cloth(const Garment& garment, double h) {
   // A .cloth piece is its grid points only, and its mesh is rebuilt from
   // them without the outline: a dart's wedge would be filled and its legs
@@ -408,50 +438,32 @@ ClothGarment garment_to_cloth(const Garment& garment, double h) {
   ClothGarment out;
   out.name = garment.name;
   out.fabric = garment.fabric;
-  std::map<std::string, PieceMesh> meshes;
-  std::map<std::string, std::array<int, 2>> origin;  // grid index of each piece's (0, 0)
+  std::map<std::string, PieceMesh> meshes;  // in the stored frame, for the seams
+  std::map<std::string, Vec2> shift;        // the piece's frame less the stored one (cm)
   for (const Piece& piece : garment.pieces) {
-    const PieceMesh mesh = discretize_piece(piece, h);
-    if (mesh.positions.empty()) {
+    const PieceMesh first = discretize_piece(piece, h);
+    if (first.positions.empty()) {
       throw InputError("garment '" + garment.name + "', piece '" + piece.name +
                        "': no particles at a " + std::to_string(h) +
                        " cm grid (the piece is smaller than the grid)");
     }
-    int i0 = 1 << 30, j0 = 1 << 30, i1 = -(1 << 30), j1 = -(1 << 30);
-    for (const auto& g : mesh.grid) {
-      i0 = std::min(i0, g[0]);
-      j0 = std::min(j0, g[1]);
-      i1 = std::max(i1, g[0]);
-      j1 = std::max(j1, g[1]);
-    }
-    ClothPiece p;
-    p.name = piece.name;
-    p.width = i1 - i0 + 1;
-    p.height = j1 - j0 + 1;
-    std::vector<std::array<int, 3>> nodes;  // (y, x, particle)
-    for (std::size_t k = 0; k < mesh.grid.size(); ++k) {
-      nodes.push_back({mesh.grid[k][1] - j0, mesh.grid[k][0] - i0, static_cast<int>(k)});
-    }
-    std::sort(nodes.begin(), nodes.end());
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
-      const auto [y, x, particle] = nodes[k];
-      if (!p.spans.empty() && p.spans.back().y == y && p.spans.back().x2 == x - 1) {
-        p.spans.back().x2 = x;
-      } else {
-        p.spans.push_back({y, x, x});
+    const SettledNodes settled = settle_cloth_nodes(nodes_of_mesh(first), h);
+    const Vec2 offset(settled.origin[0] * h, settled.origin[1] * h);
+    PieceMesh mesh = settled.mesh;
+    // Its boundary particles' places along the piece's own outline, where
+    // the seams' spans are.
+    for (std::size_t k = 0; k < mesh.positions.size(); ++k) {
+      if (mesh.outline_param[k] >= 0) {
+        mesh.outline_param[k] = outline_param_at(piece.outline, mesh.positions[k] + offset);
       }
-      // Positions are stored relative to the piece's grid origin.
-      const Vec2 grid_point((x + i0) * h, (y + j0) * h);
-      const Vec2 d = mesh.positions[static_cast<std::size_t>(particle)] - grid_point;
-      if (d.squaredNorm() > 0) p.corrections.push_back({y, x, d.x(), d.y(), 0.0});
     }
-    out.pieces.push_back(std::move(p));
-    origin[piece.name] = {i0, j0};
-    meshes.emplace(piece.name, mesh);
+    out.pieces.push_back(stored_piece(piece.name, settled.nodes, h));
+    shift[piece.name] = offset;
+    meshes.emplace(piece.name, std::move(mesh));
   }
   auto point_of = [&](const std::string& piece, int particle) {
     const auto& g = meshes.at(piece).grid[static_cast<std::size_t>(particle)];
-    return ClothPoint{g[1] - origin[piece][1], g[0] - origin[piece][0]};
+    return ClothPoint{g[1], g[0]};
   };
   for (const Seam& seam : garment.seams) {
     const Piece& a = *garment.find_piece(seam.a.piece);
@@ -468,10 +480,10 @@ ClothGarment garment_to_cloth(const Garment& garment, double h) {
   }
   for (const ConstraintPoint& c : garment.constraints) {
     const PieceMesh& m = meshes.at(c.piece);
+    const Vec2 at = c.point_cm - shift.at(c.piece);
     std::size_t best = 0;
     for (std::size_t k = 1; k < m.positions.size(); ++k) {
-      if ((m.positions[k] - c.point_cm).squaredNorm() <
-          (m.positions[best] - c.point_cm).squaredNorm()) {
+      if ((m.positions[k] - at).squaredNorm() < (m.positions[best] - at).squaredNorm()) {
         best = k;
       }
     }
@@ -487,36 +499,52 @@ Garment cloth_to_garment(const ClothGarment& cloth, double h) {
   Garment g;
   g.name = cloth.name;
   g.fabric = cloth.fabric;
-  // Each piece's nodes, and the outline vertex of each boundary grid point.
-  std::map<std::string, GridNodes> nodes_of;
+  // Each piece's nodes settled (in their stored frame, whose grid index
+  // (0, 0) is the file's `origin`), and the outline vertex of each boundary
+  // grid point.
+  std::map<std::string, SettledNodes> settled;
   std::map<std::string, std::map<std::pair<int, int>, int>> vertex_of;
   for (const ClothPiece& cp : cloth.pieces) {
-    const GridNodes& nodes = nodes_of.emplace(cp.name, cloth_piece_nodes(cp, h)).first->second;
-    const PieceMesh mesh = build_piece_mesh(nodes, h);
+    const SettledNodes& s =
+        settled.emplace(cp.name, settle_cloth_nodes(cloth_piece_nodes(cp, h), h)).first->second;
     Piece p;
     p.name = cp.name;
+    p.outline = s.outline;
     auto& vertices = vertex_of[cp.name];
-    for (int particle : mesh.boundary) {
-      const auto& gp = mesh.grid[static_cast<std::size_t>(particle)];
-      vertices[{gp[1], gp[0]}] = static_cast<int>(p.outline.size());
-      p.outline.push_back(mesh.positions[static_cast<std::size_t>(particle)]);
+    for (std::size_t v = 0; v < s.read_back.boundary.size(); ++v) {
+      const auto& gp = s.read_back.grid[static_cast<std::size_t>(s.read_back.boundary[v])];
+      vertices[{gp[1], gp[0]}] = static_cast<int>(v);
     }
     for (const ClothArrangement& a : cloth.arrangements) {
       if (a.piece == cp.name) p.arrangement = a.arrangement;
     }
     g.pieces.push_back(std::move(p));
   }
+  // A file's grid point in the settled frame, and its place there.
+  const auto settled_key = [&](const std::string& piece, ClothPoint q) {
+    const auto& origin = settled.at(piece).origin;
+    return ClothPoint{q.y - origin[1], q.x - origin[0]};
+  };
+  const auto place = [&](const std::string& piece, ClothPoint file_point) {
+    const ClothPoint q = settled_key(piece, file_point);
+    if (const auto it = settled.at(piece).nodes.find({q.x, q.y});
+        it != settled.at(piece).nodes.end()) {
+      return it->second.position;
+    }
+    return Vec2(q.x * h, q.y * h);  // a node settling dropped: its grid point
+  };
   for (std::size_t k = 0; k < cloth.sewings.size(); ++k) {
     const ClothSewing& s = cloth.sewings[k];
     if (s.pairs.size() < 2) continue;
     // A sewn grid point's outline vertex: itself when it is on the boundary
     // loop, else (where the loop was cut short, e.g. at a vertex two boundary
     // edges share) the nearest loop vertex within a grid spacing and a half.
-    auto vertex = [&](const std::string& piece, ClothPoint q) {
+    auto vertex = [&](const std::string& piece, ClothPoint file_point) {
+      const ClothPoint q = settled_key(piece, file_point);
       const auto& vertices = vertex_of[piece];
       if (const auto it = vertices.find({q.y, q.x}); it != vertices.end()) return it->second;
       const Piece& p = *g.find_piece(piece);
-      const Vec2 at = nodes_of.at(piece).at({q.x, q.y}).position;
+      const Vec2 at = place(piece, file_point);
       int best = -1;
       for (int v = 0; v < static_cast<int>(p.outline.size()); ++v) {
         if (best < 0 || (p.outline[static_cast<std::size_t>(v)] - at).squaredNorm() <
@@ -526,8 +554,8 @@ Garment cloth_to_garment(const ClothGarment& cloth, double h) {
       }
       if (best < 0 || (p.outline[static_cast<std::size_t>(best)] - at).norm() > 1.5 * h) {
         throw InputError("sewing " + std::to_string(k + 1) + " between '" + s.first + "' and '" +
-                         s.second + "': grid point (" + std::to_string(q.y) + ", " +
-                         std::to_string(q.x) + ") of '" + piece +
+                         s.second + "': grid point (" + std::to_string(file_point.y) + ", " +
+                         std::to_string(file_point.x) + ") of '" + piece +
                          "' is not on its boundary, so it has no outline span");
       }
       return best;
@@ -553,8 +581,7 @@ Garment cloth_to_garment(const ClothGarment& cloth, double h) {
     g.seams.push_back(seam);
   }
   for (const ClothConstraint& c : cloth.constraints) {
-    g.constraints.push_back(
-        {c.piece, nodes_of.at(c.piece).at({c.point.x, c.point.y}).position, c.landmark});
+    g.constraints.push_back({c.piece, place(c.piece, c.point), c.landmark});
   }
   return g;
 }

@@ -1,6 +1,7 @@
 #include "toile/pattern/dxf_aama.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -10,6 +11,7 @@
 #include "toile/file_io.hpp"
 
 #include "toile/pattern/dxf_document.hpp"
+#include "toile/pattern/dxf_geometry.hpp"
 
 namespace toile {
 namespace {
@@ -24,16 +26,8 @@ constexpr const char* kInternalLayer = "8";
 constexpr const char* kDrillLayer = "13";
 constexpr const char* kSewLayer = "14";
 
-/// Boundary segments join, and a boundary closes, within this (cm).
-constexpr double kJoinCm = 0.05;
 /// No pattern coordinate is farther from the origin (file units: 10 km in mm).
 constexpr double kFarthest = 1e7;
-
-struct Polyline {
-  std::vector<Vec2> points;
-  bool closed = false;
-  int line = 0;
-};
 
 // A block's geometry by meaning, in the file's units.
 struct BlockContent {
@@ -68,9 +62,42 @@ std::string trimmed(std::string_view s) {
   return std::string(s);
 }
 
+// File units to cm as v · times / over. Millimetres are read exactly as the
+// text divided by ten (its decimal exponent lowered by one, then rounded
+// once), so that the writer's decimal shift is undone without a rounding.
+struct UnitScale {
+  double times = 1.0, over = 1.0;
+  explicit UnitScale(const std::string& unit)
+      : times(unit == "in" ? 2.54 : 1.0), over(unit == "mm" ? 10.0 : 1.0) {}
+  double operator()(double v) const { return v * times / over; }
+  double coordinate(const DxfGroup& g, const std::string& file, const std::string& entity) const {
+    const double v = dxf_number(g, file, entity);  // checks the text
+    if (over != 10.0) return (*this)(v);
+    std::string text = trimmed(g.value);
+    if (const std::size_t e = text.find_first_of("eE"); e != std::string::npos) {
+      text = text.substr(0, e) + "e" + std::to_string(std::stoi(text.substr(e + 1)) - 1);
+    } else {
+      text += "e-1";
+    }
+    double cm = 0;
+    const char* begin = text.data() + (text.front() == '+' ? 1 : 0);
+    std::from_chars(begin, text.data() + text.size(), cm);
+    return cm;
+  }
+};
+
 class BlockReader {
  public:
-  BlockReader(const std::string& file, Placement placement) : file_(file), placement_(placement) {}
+  BlockReader(const std::string& file, Placement placement, const UnitScale& scale)
+      : file_(file), placement_(placement), scale_(scale) {
+    placement_.at = Vec2(scale_(placement_.at.x()), scale_(placement_.at.y()));
+  }
+
+  // A length in cm (0 when absent).
+  double length(const DxfEntity& e, int code) const {
+    const DxfGroup* g = e.find(code);
+    return g ? scale_.coordinate(*g, file_, e.type) : 0.0;
+  }
 
   Vec2 point(const DxfEntity& e, int x_code) const {
     const double x = e.number(x_code, file_).value_or(0.0);
@@ -81,7 +108,7 @@ class BlockReader {
       throw InputError(file_ + ":" + std::to_string(e.line) + ": a " + e.type + " at " + at +
                        ", beyond any pattern's size (10 km in mm)");
     }
-    return placement_.apply(Vec2(x, y));
+    return placement_.apply(Vec2(length(e, x_code), length(e, x_code + 10)));
   }
 
   Polyline polyline(const DxfEntity& e) const {
@@ -97,10 +124,17 @@ class BlockReader {
     } else {  // LWPOLYLINE: its vertices are repeated 10/20 groups
       std::optional<double> x;
       for (const DxfGroup& g : e.groups) {
+        const auto cm = [&] {
+          if (std::abs(dxf_number(g, file_, e.type)) > kFarthest) {
+            throw InputError(file_ + ":" + std::to_string(g.line) + ": an LWPOLYLINE vertex at " +
+                             g.value + ", beyond any pattern's size (10 km in mm)");
+          }
+          return scale_.coordinate(g, file_, e.type);
+        };
         if (g.code == 10) {
-          x = dxf_number(g, file_, e.type);
+          x = cm();
         } else if (g.code == 20 && x) {
-          p.points.push_back(placement_.apply(Vec2(*x, dxf_number(g, file_, e.type))));
+          p.points.push_back(placement_.apply(Vec2(*x, cm())));
           x.reset();
         }
       }
@@ -122,11 +156,11 @@ class BlockReader {
 
   Notch notch(const DxfEntity& e, NotchKind kind) const {
     Notch n;
-    n.at_cm = point(e, 10);  // scaled to cm later
+    n.at_cm = point(e, 10);
     n.kind = kind;
     n.angle_deg = e.number(50, file_).value_or(0.0) + placement_.rotation_rad * 180.0 / M_PI;
-    n.depth_cm = e.number(30, file_).value_or(0.0);
-    n.width_cm = e.number(39, file_).value_or(0.0);
+    n.depth_cm = length(e, 30);
+    n.width_cm = length(e, 39);
     return n;
   }
 
@@ -165,6 +199,7 @@ class BlockReader {
  private:
   const std::string& file_;
   Placement placement_;
+  UnitScale scale_;
 };
 
 // ---- units ------------------------------------------------------------------
@@ -217,179 +252,8 @@ double extent(const BlockContent& c) {
   return box.isEmpty() ? 0.0 : box.sizes().maxCoeff();
 }
 
-// ---- geometry ---------------------------------------------------------------
-
 std::string at_line(const std::string& file, int line) {
   return file + ":" + std::to_string(line);
-}
-
-std::string mm_text(double cm) {
-  char t[32];
-  std::snprintf(t, sizeof t, "%.2f mm", 10.0 * cm);
-  return t;
-}
-
-// Segments joined end to end into one closed loop (cm); the largest, when
-// several closed polylines are given. `what`: "boundary", "sew line".
-std::vector<Vec2> chain_loop(std::vector<Polyline> segments, const std::string& what,
-                             const std::string& where, std::vector<std::string>& notes) {
-  for (Polyline& s : segments) {
-    // A closing vertex repeated.
-    if (s.points.size() > 2 && (s.points.front() - s.points.back()).norm() <= kJoinCm) {
-      s.points.pop_back();
-      s.closed = true;
-    }
-  }
-  std::vector<const Polyline*> closed;
-  for (const Polyline& s : segments) {
-    if (s.closed && s.points.size() >= 3) closed.push_back(&s);
-  }
-  if (!closed.empty()) {
-    const auto largest = *std::max_element(closed.begin(), closed.end(), [](auto* a, auto* b) {
-      return std::abs(outline_area(a->points)) < std::abs(outline_area(b->points));
-    });
-    if (segments.size() > 1) {
-      notes.push_back(where + ": " + std::to_string(segments.size() - 1) + " more " + what +
-                      " polyline(s) beside the closed one, left out");
-    }
-    return largest->points;
-  }
-  std::vector<bool> used(segments.size(), false);
-  std::vector<Vec2> loop = segments.front().points;
-  used[0] = true;
-  for (;;) {
-    int best = -1;
-    bool reversed = false;
-    double best_gap = kJoinCm;
-    for (std::size_t k = 0; k < segments.size(); ++k) {
-      if (used[k] || segments[k].points.empty()) continue;
-      const double to_front = (segments[k].points.front() - loop.back()).norm();
-      const double to_back = (segments[k].points.back() - loop.back()).norm();
-      if (std::min(to_front, to_back) <= best_gap) {
-        best = static_cast<int>(k);
-        reversed = to_back < to_front;
-        best_gap = std::min(to_front, to_back);
-      }
-    }
-    if (best < 0) break;
-    used[static_cast<std::size_t>(best)] = true;
-    std::vector<Vec2> next = segments[static_cast<std::size_t>(best)].points;
-    if (reversed) std::reverse(next.begin(), next.end());
-    loop.insert(loop.end(), next.begin() + 1, next.end());
-  }
-  const double gap = (loop.front() - loop.back()).norm();
-  if (gap > kJoinCm) {
-    char end[80];
-    std::snprintf(end, sizeof end, "(%.6g, %.6g) cm", loop.back().x(), loop.back().y());
-    throw InputError(where + ": the " + what + " does not close: it ends at " + end + ", " +
-                     mm_text(gap) + " from where it starts, and no segment continues it");
-  }
-  loop.pop_back();
-  if (loop.size() < 3) {
-    throw InputError(where + ": the " + what +
-                     " has fewer than three points, so it encloses "
-                     "nothing");
-  }
-  const auto left = std::count(used.begin(), used.end(), false);
-  if (left > 0) {
-    notes.push_back(where + ": " + std::to_string(left) + " " + what +
-                    " segment(s) not on the closed loop, left out");
-  }
-  return loop;
-}
-
-Vec2 reflect(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = (b - a).normalized();
-  const Vec2 foot = a + (p - a).dot(d) * d;
-  return 2.0 * foot - p;
-}
-
-double distance_to_line(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = (b - a).normalized();
-  const Vec2 r = p - a;
-  return std::abs(r.x() * d.y() - r.y() * d.x());
-}
-
-// A half piece unfolded about its mirror line (a fold: "cut on fold"): the
-// outline off the line, then its reflection back; marks reflected too.
-bool unfold(Piece& p, std::vector<Vec2>& turn_points, const Vec2& a, const Vec2& b) {
-  const int n = static_cast<int>(p.outline.size());
-  std::vector<bool> on(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    on[static_cast<std::size_t>(i)] =
-        distance_to_line(p.outline[static_cast<std::size_t>(i)], a, b) <= kJoinCm;
-  }
-  // The fold is one run of vertices on the line: from `first` to `last`.
-  int last = -1;
-  for (int i = 0; i < n; ++i) {
-    if (on[static_cast<std::size_t>(i)] && !on[static_cast<std::size_t>((i + 1) % n)]) {
-      if (last >= 0) return false;  // the line touches the outline in two places
-      last = i;
-    }
-  }
-  if (last < 0) return false;
-  int first = last;
-  while (on[static_cast<std::size_t>((first - 1 + n) % n)] && (first - 1 + n) % n != last) {
-    first = (first - 1 + n) % n;
-  }
-  if (first == last) return false;  // the line only touches a corner
-  std::vector<Vec2> half;           // last … first, off the line between
-  for (int i = last;; i = (i + 1) % n) {
-    half.push_back(p.outline[static_cast<std::size_t>(i)]);
-    if (i == first) break;
-  }
-  std::vector<Vec2> full = half;
-  for (auto it = half.rbegin() + 1; it + 1 != half.rend(); ++it) full.push_back(reflect(*it, a, b));
-  p.outline = std::move(full);
-  const auto mirror_points = [&](std::vector<Vec2>& points) {
-    const std::size_t count = points.size();
-    for (std::size_t k = 0; k < count; ++k) {
-      if (distance_to_line(points[k], a, b) > kJoinCm) points.push_back(reflect(points[k], a, b));
-    }
-  };
-  mirror_points(p.drill_holes);
-  mirror_points(turn_points);
-  const std::size_t notches = p.notches.size();
-  for (std::size_t k = 0; k < notches; ++k) {
-    if (distance_to_line(p.notches[k].at_cm, a, b) <= kJoinCm) continue;
-    Notch m = p.notches[k];
-    m.at_cm = reflect(m.at_cm, a, b);
-    const double line_deg = std::atan2((b - a).y(), (b - a).x()) * 180.0 / M_PI;
-    m.angle_deg = 2.0 * line_deg - m.angle_deg;
-    p.notches.push_back(m);
-  }
-  const std::size_t lines = p.internal_lines.size();
-  for (std::size_t k = 0; k < lines; ++k) {
-    std::vector<Vec2> m;
-    for (const Vec2& v : p.internal_lines[k]) m.push_back(reflect(v, a, b));
-    p.internal_lines.push_back(std::move(m));
-  }
-  return true;
-}
-
-// Edges e1, e2, … between the outline vertices at turn points, in outline
-// order.
-std::vector<NamedEdge> edges_at(const std::vector<Vec2>& outline,
-                                const std::vector<Vec2>& turn_points) {
-  std::vector<int> corners;
-  for (const Vec2& t : turn_points) {
-    int best = 0;
-    for (int i = 1; i < static_cast<int>(outline.size()); ++i) {
-      if ((outline[static_cast<std::size_t>(i)] - t).squaredNorm() <
-          (outline[static_cast<std::size_t>(best)] - t).squaredNorm()) {
-        best = i;
-      }
-    }
-    if ((outline[static_cast<std::size_t>(best)] - t).norm() <= kJoinCm) corners.push_back(best);
-  }
-  std::sort(corners.begin(), corners.end());
-  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-  std::vector<NamedEdge> edges;
-  if (corners.size() < 2) return edges;
-  for (std::size_t k = 0; k < corners.size(); ++k) {
-    edges.push_back({"e" + std::to_string(k + 1), {corners[k], corners[(k + 1) % corners.size()]}});
-  }
-  return edges;
 }
 
 // ---- pieces -----------------------------------------------------------------
@@ -410,15 +274,8 @@ std::pair<int, int> quantities(const std::string& text) {
   return {whole(trimmed(text.substr(0, comma)), 1), whole(trimmed(text.substr(comma + 1)), 0)};
 }
 
-std::vector<Polyline> scaled(std::vector<Polyline> lines, double k) {
-  for (Polyline& l : lines) {
-    for (Vec2& v : l.points) v *= k;
-  }
-  return lines;
-}
-
-Piece make_piece(const BlockContent& c, double k, const std::string& where,
-                 std::vector<std::string>& notes) {
+// A piece of a block read in cm.
+Piece make_piece(const BlockContent& c, const std::string& where, std::vector<std::string>& notes) {
   Piece p;
   const auto key = [&](const char* name) {
     const auto it = c.keys.find(name);
@@ -429,12 +286,12 @@ Piece make_piece(const BlockContent& c, double k, const std::string& where,
   if (const std::string q = key("QUANTITY"); !q.empty()) {
     std::tie(p.quantity, p.quantity_mirrored) = quantities(q);
   }
-  p.outline = chain_loop(scaled(c.boundary, k), "boundary", where, notes);
+  p.outline = chain_loop(c.boundary, "boundary", where, notes);
   if (!c.sew.empty()) {
     try {
       std::vector<std::string> sew_notes;
       p.cut_outline = std::move(p.outline);
-      p.outline = chain_loop(scaled(c.sew, k), "sew line", where, sew_notes);
+      p.outline = chain_loop(c.sew, "sew line", where, sew_notes);
       notes.insert(notes.end(), sew_notes.begin(), sew_notes.end());
     } catch (const InputError& e) {
       notes.push_back(std::string(e.what()) + "; the piece is draped on its cut line");
@@ -445,26 +302,19 @@ Piece make_piece(const BlockContent& c, double k, const std::string& where,
   for (auto* loop : {&p.outline, &p.cut_outline}) {
     if (outline_area(*loop) < 0) std::reverse(loop->begin(), loop->end());
   }
-  for (const Notch& n : c.notches) {
-    Notch m = n;
-    m.at_cm *= k;
-    m.depth_cm *= k;
-    m.width_cm *= k;
-    p.notches.push_back(m);
-  }
-  for (const Polyline& l : scaled(c.internal, k)) {
+  p.notches = c.notches;
+  for (const Polyline& l : c.internal) {
     p.internal_lines.push_back(l.points);
     if (l.closed && !l.points.empty()) p.internal_lines.back().push_back(l.points.front());
   }
-  for (const Vec2& v : c.drill_holes) p.drill_holes.push_back(k * v);
+  p.drill_holes = c.drill_holes;
   if (c.grain) {
     const Vec2 d = c.grain->second - c.grain->first;
     if (d.norm() > 0) p.grain_deg = std::atan2(-d.x(), d.y()) * 180.0 / M_PI;
   }
-  std::vector<Vec2> turn_points;
-  for (const Vec2& t : c.turn_points) turn_points.push_back(k * t);
+  std::vector<Vec2> turn_points = c.turn_points;
   if (c.mirror) {
-    const Vec2 a = k * c.mirror->first, b = k * c.mirror->second;
+    const Vec2 a = c.mirror->first, b = c.mirror->second;
     std::vector<Vec2> no_points;
     const bool cut_ok = p.cut_outline.empty() || [&] {
       Piece cut;
@@ -503,7 +353,7 @@ std::map<std::string, std::string> style_keys(const DxfDocument& doc,
                                               const std::vector<BlockContent>& blocks,
                                               const std::string& file) {
   BlockContent style;
-  const BlockReader reader(file, {});
+  const BlockReader reader(file, {}, UnitScale("cm"));
   for (const DxfEntity& e : doc.entities) {
     if (const DxfGroup* t = e.type == "TEXT" ? e.find(1) : nullptr)
       reader.annotation(t->value, style);
@@ -521,12 +371,16 @@ std::map<std::string, std::string> style_keys(const DxfDocument& doc,
 DxfPattern parse_dxf_aama(std::string_view bytes, const std::string& name) {
   const DxfDocument doc = parse_dxf(bytes, name);
   const std::map<std::string, Placement> placed = placements(doc, name);
+  const auto placement_of = [&](const DxfBlock& b) {
+    const auto it = placed.find(b.name);
+    return it == placed.end() ? Placement{} : it->second;
+  };
   std::vector<BlockContent> blocks;
   for (const DxfBlock& b : doc.blocks) {
     // AutoCAD's own blocks (*Model_Space; $Model_Space in R12), and empty ones.
     if (b.entities.empty() || b.name.starts_with('*') || b.name.starts_with('$')) continue;
-    const auto it = placed.find(b.name);
-    blocks.push_back(BlockReader(name, it == placed.end() ? Placement{} : it->second).read(b));
+    // In the file's units, for its keys and sizes; read again in cm below.
+    blocks.push_back(BlockReader(name, placement_of(b), UnitScale("cm")).read(b));
     if (blocks.back().boundary.empty()) {
       throw InputError(at_line(name, b.line) + ": block '" + b.name +
                        "' has no boundary (no POLYLINE or LINE on layer 1), so it is no piece");
@@ -560,9 +414,11 @@ DxfPattern parse_dxf_aama(std::string_view bytes, const std::string& name) {
         ", but its largest piece (" + std::to_string(largest) + " units) is a garment's size in " +
         out.units + ", so coordinates are read in " + out.units);
   }
-  for (const BlockContent& b : blocks) {
-    const std::string where = at_line(name, b.block->line) + ": block '" + b.block->name + "'";
-    Piece piece = make_piece(b, cm_per(out.units), where, out.notes);
+  for (const BlockContent& in_file_units : blocks) {
+    const DxfBlock& block = *in_file_units.block;
+    const BlockContent b = BlockReader(name, placement_of(block), UnitScale(out.units)).read(block);
+    const std::string where = at_line(name, block.line) + ": block '" + block.name + "'";
+    Piece piece = make_piece(b, where, out.notes);
     const auto size_it = b.keys.find("SIZE");
     const std::string size = size_it != b.keys.end() ? size_it->second : out.sample_size;
     auto g = std::find_if(out.sizes.begin(), out.sizes.end(),

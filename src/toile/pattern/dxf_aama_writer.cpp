@@ -14,7 +14,34 @@
 namespace toile {
 namespace {
 
-constexpr double kMmPerCm = 10.0;
+// The decimal digits of x (shortest round trip) times ten, in fixed notation.
+std::string times_ten(double x) {
+  char text[40];
+  const auto [end, ec] = std::to_chars(text, text + sizeof text, x, std::chars_format::scientific);
+  const std::string s(text, end);  // "-1.2345e+01"
+  const std::size_t e = s.find('e');
+  const int exponent = std::stoi(s.substr(e + 1)) + 1;
+  const bool negative = s.front() == '-';
+  std::string digits;
+  for (char c : s.substr(negative ? 1 : 0, e - (negative ? 1 : 0))) {
+    if (c != '.') digits += c;
+  }
+  if (digits == "0") return "0";
+  const int n = static_cast<int>(digits.size());
+  std::string fixed;
+  if (exponent < -8 || exponent > 20) {
+    fixed = digits.substr(0, 1) + (n > 1 ? "." + digits.substr(1) : "") + "e" +
+            std::to_string(exponent);
+  } else if (exponent >= n - 1) {
+    fixed = digits + std::string(static_cast<std::size_t>(exponent - (n - 1)), '0');
+  } else if (exponent >= 0) {
+    fixed = digits.substr(0, static_cast<std::size_t>(exponent + 1)) + "." +
+            digits.substr(static_cast<std::size_t>(exponent + 1));
+  } else {
+    fixed = "0." + std::string(static_cast<std::size_t>(-exponent - 1), '0') + digits;
+  }
+  return (negative ? "-" : "") + fixed;
+}
 
 class DxfWriter {
  public:
@@ -30,9 +57,12 @@ class DxfWriter {
     group(code, std::string_view(text, static_cast<std::size_t>(end - text)));
   }
   void point(const Vec2& cm, int x_code = 10) {
-    number(x_code, kMmPerCm * cm.x());
-    number(x_code + 10, kMmPerCm * cm.y());
+    length(x_code, cm.x());
+    length(x_code + 10, cm.y());
   }
+  // A length in cm as mm: its shortest round-trip decimal with the point
+  // moved one place, so no rounding (the reader moves it back).
+  void length(int code, double cm) { group(code, times_ten(cm)); }
   void text(const std::string& layer, const std::string& value, const Vec2& at) {
     group(0, "TEXT");
     group(8, layer);
@@ -97,8 +127,8 @@ void write_piece(DxfWriter& w, const Piece& p, const std::string& size, const st
   w.group(8, "1");
   w.group(2, block);
   w.group(70, "0");
-  w.number(10, 0.0);
-  w.number(20, 0.0);
+  w.length(10, 0.0);
+  w.length(20, 0.0);
   Eigen::AlignedBox2d box;
   for (const Vec2& v : p.outline) box.extend(v);
   const Vec2 label = box.center();
@@ -116,8 +146,8 @@ void write_piece(DxfWriter& w, const Piece& p, const std::string& size, const st
   }
   for (const Notch& n : p.notches) {
     w.point_entity(notch_layer(n.kind), n.at_cm);
-    if (n.depth_cm != 0) w.number(30, kMmPerCm * n.depth_cm);
-    if (n.width_cm != 0) w.number(39, kMmPerCm * n.width_cm);
+    if (n.depth_cm != 0) w.length(30, n.depth_cm);
+    if (n.width_cm != 0) w.length(39, n.width_cm);
     w.number(50, n.angle_deg);
   }
   // The grain line through the piece's middle, a third of its height long,
