@@ -34,8 +34,9 @@ Format format_of(const std::string& path, const std::string& format = {}) {
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".cloth") return Format::kCloth;
   if (ext == ".dxf") return Format::kDxf;
+  if (ext == ".svg" && format.empty()) return Format::kJson;  // FreeSewing's, read only
   if (ext != ".json") {
-    throw UsageError(path + ": unknown pattern format (use .cloth, .json or .dxf" +
+    throw UsageError(path + ": unknown pattern format (use .cloth, .json, .dxf or FreeSewing .svg" +
                      (path == "-" ? std::string(", and --format for -") : std::string()) + ")");
   }
   return Format::kJson;

@@ -21,13 +21,13 @@ Vec2 reflect(const Vec2& p, const Vec2& a, const Vec2& b) {
   return 2.0 * foot - p;
 }
 
+}  // namespace
+
 double distance_to_line(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 d = (b - a).normalized();
   const Vec2 r = p - a;
   return std::abs(r.x() * d.y() - r.y() * d.x());
 }
-
-}  // namespace
 
 std::vector<Vec2> chain_loop(std::vector<Polyline> segments, const std::string& what,
                              const std::string& where, std::vector<std::string>& notes) {

@@ -6,6 +6,7 @@
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
 #include "toile/pattern/dxf_aama.hpp"
+#include "toile/pattern/freesewing.hpp"
 #include "toile/pattern/garmentcode.hpp"
 #include "toile/pattern/pattern_json.hpp"
 
@@ -68,10 +69,23 @@ PatternFile load_pattern_file(const std::filesystem::path& path) {
     list_sizes(f);
     return f;
   }
+  if (ext == ".svg") {  // FreeSewing's, read with the parts file beside it
+    PatternFile f{{}, std::nullopt, {}, {}, {}};
+    f.pattern = load_freesewing(path, &f.notes);
+    list_sizes(f);
+    return f;
+  }
   if (ext != ".json") {
-    throw InputError(name + ": unknown pattern format '" + ext + "' (use .cloth, .json or .dxf)");
+    throw InputError(name + ": unknown pattern format '" + ext +
+                     "' (use .cloth, .json, .dxf or a FreeSewing .svg)");
   }
   const std::string text = read_file(path);
+  if (looks_like_freesewing(text)) {
+    PatternFile f{{}, std::nullopt, {}, {}, {}};
+    f.pattern = load_freesewing(path, &f.notes);
+    list_sizes(f);
+    return f;
+  }
   PatternFile f{looks_like_garmentcode(text) ? import_garmentcode(text, name)
                                              : parse_pattern_json(text, name),
                 std::nullopt,
