@@ -94,8 +94,8 @@ QGroupBox* FittingWorkspace::build_garment_group() {
   garment_form->addRow(tr("Pattern"), garment_box_);
   auto* open_pattern = new QPushButton(theme::icon("open"), tr("Open pattern…"));
   connect(open_pattern, &QPushButton::clicked, this, [this] {
-    const QString f =
-        QFileDialog::getOpenFileName(this, tr("Pattern"), {}, tr("Patterns (*.cloth *.json)"));
+    const QString f = QFileDialog::getOpenFileName(
+        this, tr("Pattern"), {}, tr("Patterns (*.cloth *.json *.dxf *.DXF *.svg)"));
     if (!f.isEmpty()) open_garment(f.toStdString());
   });
   garment_form->addRow(open_pattern);

@@ -184,6 +184,7 @@ void PatternCanvas::draw_pieces(QPainter& p) const {
     p.setBrush(p.pen().color());
     for (const QPointF& v : poly) p.drawEllipse(v, 2.2, 2.2);
     p.setBrush(Qt::NoBrush);
+    draw_marks(p, piece);
     // Grain: a double-headed arrow through the centre.
     const double g = piece.grain_deg * M_PI / 180.0;
     const Vec2 dir(-std::sin(g), std::cos(g));
@@ -209,6 +210,39 @@ void PatternCanvas::draw_pieces(QPainter& p) const {
                    .arg(front ? tr("front") : tr("back"))
                    .arg(box.sizes().x(), 0, 'f', 1)
                    .arg(box.sizes().y(), 0, 'f', 1));
+  }
+}
+
+void PatternCanvas::draw_marks(QPainter& p, const Piece& piece) const {
+  // What a pattern maker's file carries: the cut line dashed outside the
+  // sew line, internal lines, notches as ticks into the piece, drill holes.
+  const QColor mark(200, 200, 205, 200);
+  if (!piece.cut_outline.empty()) {
+    QPolygonF cut;
+    for (const Vec2& v : piece.cut_outline) cut << to_view(v);
+    p.setPen(QPen(mark, 1.0, Qt::DashLine));
+    p.drawPolygon(cut);
+  }
+  p.setPen(QPen(mark, 1.0));
+  for (const auto& line : piece.internal_lines) {
+    QPolygonF l;
+    for (const Vec2& v : line) l << to_view(v);
+    p.drawPolyline(l);
+  }
+  Eigen::AlignedBox2d box;
+  for (const Vec2& v : piece.outline) box.extend(v);
+  p.setPen(QPen(theme::kHighlight, 2.0));
+  for (const Notch& n : piece.notches) {
+    // Its direction when the file gives one, else towards the middle.
+    const double a = n.angle_deg * M_PI / 180.0;
+    Vec2 into = n.angle_deg != 0 ? Vec2(std::cos(a), std::sin(a)) : box.center() - n.at_cm;
+    if (into.norm() > 0) into.normalize();
+    const double depth = n.depth_cm > 0 ? n.depth_cm : 0.6;
+    p.drawLine(to_view(n.at_cm), to_view(n.at_cm + depth * into));
+  }
+  for (const Vec2& d : piece.drill_holes) {
+    const QPointF c = to_view(d);
+    p.drawEllipse(c, 3.0, 3.0);
   }
 }
 

@@ -68,6 +68,7 @@ class PatternCanvas : public QWidget {
   // paintEvent's layers, bottom to top.
   void draw_grid(QPainter& p) const;
   void draw_pieces(QPainter& p) const;
+  void draw_marks(QPainter& p, const Piece& piece) const;
   void draw_seams(QPainter& p) const;
   void draw_pins_and_tools(QPainter& p) const;
   int piece_at(const Vec2& cm) const;

@@ -11,6 +11,7 @@
 #include "studio/theme.hpp"
 #include "toile/error.hpp"
 #include "toile/pattern/cloth_format.hpp"
+#include "toile/pattern/dxf_aama.hpp"
 #include "toile/pattern/pattern_file.hpp"
 #include "toile/pattern/pattern_json.hpp"
 #include "toile/pattern/sample_garments.hpp"
@@ -307,6 +308,16 @@ bool PatternWorkspace::save_file(const fs::path& file) {
         f.workspace_height = std::max(f.workspace_height, p.height);
       }
       save_cloth(f, file);
+    } else if (std::string ext = file.extension().string(); ext == ".dxf" || ext == ".DXF") {
+      // For CAD: what DXF-AAMA cannot hold (seams, placement) is said.
+      std::vector<std::string> dropped;
+      save_dxf_aama({garment_}, file, &dropped);
+      QString left;
+      for (const std::string& d : dropped) left += (left.isEmpty() ? "" : ", ") + to_qstring(d);
+      emit status(left.isEmpty()
+                      ? tr("Saved %1").arg(to_qstring(file))
+                      : tr("Saved %1 (DXF-AAMA holds no %2)").arg(to_qstring(file), left));
+      return true;
     } else {
       save_pattern_json(Pattern{{garment_}}, file);
     }

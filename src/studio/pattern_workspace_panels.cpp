@@ -88,14 +88,18 @@ QToolBar* PatternWorkspace::build_toolbar() {
   });
   file_button("open", tr("Open…"), [this] {
     const QString f = QFileDialog::getOpenFileName(
-        this, tr("Open pattern"), {}, tr("Patterns (*.cloth *.json);;GarmentCode (*.json)"));
+        this, tr("Open pattern"), {},
+        tr("Patterns (*.cloth *.json *.dxf *.DXF *.svg);;GarmentCode (*.json);;"
+           "DXF-AAMA/ASTM (*.dxf *.DXF);;FreeSewing (*_parts.json *.svg)"));
     if (!f.isEmpty()) open_file(f.toStdString());
   });
   file_button("save", tr("Save…"), [this] {
-    QString f = QFileDialog::getSaveFileName(this, tr("Save pattern"), {},
-                                             tr(".cloth (*.cloth);;Pattern JSON (*.json)"));
+    QString f = QFileDialog::getSaveFileName(
+        this, tr("Save pattern"), {},
+        tr(".cloth (*.cloth);;Pattern JSON (*.json);;DXF-AAMA, for CAD (*.dxf)"));
     if (f.isEmpty()) return;
-    if (!f.endsWith(".cloth") && !f.endsWith(".json")) f += ".cloth";
+    if (!f.endsWith(".cloth") && !f.endsWith(".json") && !f.endsWith(".dxf", Qt::CaseInsensitive))
+      f += ".cloth";
     save_file(f.toStdString());
   });
   bar->addSeparator();

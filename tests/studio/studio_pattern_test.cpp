@@ -42,6 +42,16 @@ class StudioPatternTest : public QObject {
   void click_cm(double x, double y) {
     QTest::mouseClick(canvas(), Qt::LeftButton, {}, canvas()->to_view({x, y}).toPoint());
   }
+  // Two 30 × 50 cm pieces drawn side by side and sewn along their facing sides.
+  Garment draw_two_sewn_rectangles() {
+    draw_rect(10, 10, 40, 60);
+    draw_rect(60, 10, 90, 60);
+    ws_->set_tool(PatternTool::kSew);
+    pick_span({40, 10}, {40, 60});
+    pick_span({60, 60}, {60, 10});
+    return ws_->garment();
+  }
+
   // A rectangle drawn on the grid by clicking its corners, closed on the first.
   void draw_rect(double x0, double y0, double x1, double y1) {
     ws_->set_tool(PatternTool::kDraw);
@@ -288,12 +298,7 @@ class StudioPatternTest : public QObject {
   }
 
   void save_and_reopen_cloth_and_json() {
-    draw_rect(10, 10, 40, 60);
-    draw_rect(60, 10, 90, 60);
-    ws_->set_tool(PatternTool::kSew);
-    pick_span({40, 10}, {40, 60});
-    pick_span({60, 60}, {60, 10});
-    const Garment drawn = ws_->garment();
+    const Garment drawn = draw_two_sewn_rectangles();
 
     const fs::path json = tmp_->path() / "two.json";
     QVERIFY(ws_->save_file(json));
@@ -375,6 +380,25 @@ class StudioPatternTest : public QObject {
     QVERIFY(!ws_->open_file(bad));
     QCOMPARE(errors.size(), 1);
     QCOMPARE(ws_->garment().pieces.size(), 2u);
+  }
+
+  void save_as_dxf_keeps_the_pieces_and_says_what_it_drops() {
+    const Garment drawn = draw_two_sewn_rectangles();
+    const fs::path dxf = tmp_->path() / "two.dxf";
+    QSignalSpy said(ws_.get(), &PatternWorkspace::status);
+    QVERIFY(ws_->save_file(dxf));
+    QVERIFY(!said.isEmpty());
+    QVERIFY2(said.back().at(0).toString().contains("1 seam(s)"),
+             qPrintable(said.back().at(0).toString()));
+    ws_->set_garment(Garment{});
+    QVERIFY(ws_->open_file(dxf));
+    const Garment& back = ws_->garment();
+    QCOMPARE(back.pieces.size(), 2u);
+    QVERIFY(back.seams.empty());  // DXF-AAMA has none
+    for (std::size_t i = 0; i < 2; ++i) {
+      QCOMPARE(back.pieces[i].name, drawn.pieces[i].name);
+      QVERIFY(back.pieces[i].outline == drawn.pieces[i].outline);  // bit for bit
+    }
   }
 
   void a_photo_region_becomes_a_piece_of_its_real_size() {

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include "toile/error.hpp"
 #include "toile/file_io.hpp"
+#include "toile/pattern/piece_role.hpp"
 
 #include "toile/pattern/dxf_document.hpp"
 #include "toile/pattern/dxf_geometry.hpp"
@@ -282,6 +283,7 @@ Piece make_piece(const BlockContent& c, const std::string& where, std::vector<st
     return it == c.keys.end() ? std::string() : it->second;
   };
   p.name = !key("PIECE NAME").empty() ? key("PIECE NAME") : c.block->name;
+  p.side = piece_role(p.name).side;
   p.material = !key("MATERIAL").empty() ? key("MATERIAL") : key("FABRIC");
   if (const std::string q = key("QUANTITY"); !q.empty()) {
     std::tie(p.quantity, p.quantity_mirrored) = quantities(q);

@@ -16,6 +16,7 @@
 #include "toile/file_io.hpp"
 #include "toile/pattern/dxf_geometry.hpp"
 #include "toile/pattern/json_reader.hpp"
+#include "toile/pattern/piece_role.hpp"
 
 namespace toile {
 namespace {
@@ -146,9 +147,7 @@ std::vector<Piece> part_pieces(const std::string& part, const JsonValue& paths,
                                std::vector<std::string>& notes) {
   Piece p;
   p.name = part.substr(part.find('.') == std::string::npos ? 0 : part.find('.') + 1);
-  std::string lower = p.name;
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  p.side = lower.find("back") != std::string::npos ? PieceSide::kBack : PieceSide::kFront;
+  p.side = piece_role(p.name).side;
   if (const auto seam = paths.find("seam")) p.outline = path_points(*seam);
   if (const auto sa = paths.find("sa")) {
     // A cut line all round: closed, or from the fold back to it.
