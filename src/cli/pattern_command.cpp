@@ -12,6 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "toile/error.hpp"
+#include "toile/pattern/auto_sew.hpp"
 #include "toile/pattern/cloth_format.hpp"
 #include "toile/pattern/dxf_aama.hpp"
 #include "toile/pattern/pattern_file.hpp"
@@ -203,6 +204,33 @@ int run_convert(const std::string& in, const std::string& out, const std::string
   return 0;
 }
 
+int run_sew(const std::string& in, const std::string& out, const std::string& size,
+            double min_confidence, double grid_cm) {
+  format_of(in);
+  const Format out_format = format_of(out);
+  PatternFile loaded = load_pattern_file(in);
+  loaded.keep_size(size, in);
+  for (const std::string& note : loaded.notes) std::fprintf(stderr, "note: %s\n", note.c_str());
+  Pattern sewn;
+  FILE* report = out == "-" ? stderr : stdout;
+  for (const Garment& g : loaded.pattern.garments) {
+    const AutoSewing s = sew_automatically(g, min_confidence);
+    std::fprintf(report, "%s: %zu seam(s) sewn, %zu left below confidence %.2f\n", g.name.c_str(),
+                 s.chosen.size(), s.rejected.size(), min_confidence);
+    for (const SeamProposal& p : s.chosen) {
+      std::fprintf(report, "  sewn  %.2f  %-44s %s\n", p.confidence, p.seam.name.c_str(),
+                   p.reason.c_str());
+    }
+    for (const SeamProposal& p : s.rejected) {
+      std::fprintf(report, "  left  %.2f  %-44s %s\n", p.confidence, p.seam.name.c_str(),
+                   p.reason.c_str());
+    }
+    sewn.garments.push_back(s.garment);
+  }
+  save_any(sewn, output_path(out), out_format, loaded.cloth ? loaded.cloth->grid_cm : grid_cm);
+  return 0;
+}
+
 int run_samples(const std::string& dir, double grid_cm) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -223,7 +251,7 @@ int run_samples(const std::string& dir, double grid_cm) {
 Runner add_pattern_command(CLI::App& app) {
   struct Options {
     std::string file, out, format, size, dir = "data/garments";
-    double grid_cm = 2.0;
+    double grid_cm = 2.0, min_confidence = kDefaultMinSeamConfidence;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -251,13 +279,25 @@ Runner add_pattern_command(CLI::App& app) {
   convert->add_option("--grid-cm", o->grid_cm, "Grid spacing when writing .cloth")
       ->check(CLI::Range(0.1, 50.0))
       ->capture_default_str();
+  CLI::App* sew = cmd->add_subcommand(
+      "sew", "Propose and sew the seams of a pattern that has none (DXF, FreeSewing)");
+  sew->add_option("in", o->file, "Input pattern")->required();
+  sew->add_option("out", o->out, "The sewn pattern: .json or .cloth, or -")->required();
+  sew->add_option("--min-confidence", o->min_confidence,
+                  "Confidence (0-1) a seam needs to be sewn; the others are listed")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  sew->add_option("--size", o->size, "Size of a graded pattern (its sample size by default)");
   CLI::App* samples =
       cmd->add_subcommand("samples", "Write the built-in sample garments as .json and .cloth");
   samples->add_option("-o,--output", o->dir, "Folder")->capture_default_str();
   samples->add_option("--grid-cm", o->grid_cm, "Grid spacing of the .cloth files")
       ->check(CLI::Range(0.1, 50.0))
       ->capture_default_str();
-  return [o, info, convert, samples] {
+  return [o, info, convert, sew, samples] {
+    if (sew->parsed()) {
+      return run_sew(o->file, o->out, o->size, o->min_confidence, o->grid_cm);
+    }
     if (info->parsed()) return run_info(o->file, o->size, o->grid_cm, o->json);
     if (convert->parsed()) return run_convert(o->file, o->out, o->format, o->size, o->grid_cm);
     if (samples->parsed()) return run_samples(o->dir, o->grid_cm);

@@ -186,6 +186,26 @@ TEST(Cli, PatternInfoConvertAndSamples) {
   EXPECT_EQ(run("pattern info " + (dir.path() / "x.obj").string()).code, 2);
 }
 
+TEST(Cli, PatternToDxfAndSewnBackAutomatically) {
+  const test::TempDir dir;
+  ASSERT_EQ(run("pattern samples -o " + dir.path().string()).code, 0);
+  const std::string dress = (dir.path() / "sleeveless_dress.json").string();
+  const std::string dxf = (dir.path() / "dress.dxf").string();
+  // To DXF-AAMA: the seams are what it cannot hold, and it says so.
+  const Outcome to_dxf = run("pattern convert " + dress + " " + dxf + " 2>&1");
+  ASSERT_EQ(to_dxf.code, 0) << to_dxf.output;
+  EXPECT_NE(to_dxf.output.find("left out: 6 seam(s)"), std::string::npos) << to_dxf.output;
+  const auto dxf_info = nlohmann::json::parse(run("pattern info " + dxf + " --json").output);
+  EXPECT_EQ(dxf_info["seams"], 0);
+  // Sewn again from the pieces alone: the dress's six seams.
+  const std::string sewn = (dir.path() / "sewn.json").string();
+  const Outcome sew = run("pattern sew " + dxf + " " + sewn);
+  ASSERT_EQ(sew.code, 0) << sew.output;
+  EXPECT_NE(sew.output.find("6 seam(s) sewn"), std::string::npos) << sew.output;
+  EXPECT_EQ(nlohmann::json::parse(run("pattern info " + sewn + " --json").output)["seams"], 6);
+  EXPECT_EQ(run("pattern sew " + dxf + " " + sewn + " --min-confidence 2").code, 2);
+}
+
 TEST(Cli, DemoWritesThePhotoTheDocumentAndMappedImages) {
   TOILE_SKIP_UNDER_SANITIZERS("the whole demo");
   const test::TempDir dir;

@@ -3,7 +3,8 @@ toile_module_test(pattern_tests LIBRARIES toile_pattern
                           pattern/cloth_format_test.cpp pattern/piece_role_test.cpp)
 toile_module_test(pattern_io_tests LIBRARIES toile_pattern
                   SOURCES pattern/pattern_json_test.cpp pattern/garmentcode_test.cpp
-                          pattern/dxf_aama_test.cpp pattern/freesewing_test.cpp)
+                          pattern/dxf_aama_test.cpp pattern/freesewing_test.cpp
+                          pattern/auto_sew_test.cpp)
 
 # Toile's DXF-AAMA against an independent reader and writer: Debian's ezdxf
 # (python3-ezdxf, scripts/setup-debian), under Debian's own Python.

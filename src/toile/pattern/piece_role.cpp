@@ -100,7 +100,7 @@ PieceRole piece_role(std::string_view name) {
       role.leg = true;
     }
     if (w == "wb" || w == "waistband" || w == "band" || w == "cuff" || w == "collar" ||
-        w == "belt") {
+        w == "belt" || w == "binding") {
       role.band = true;
     }
     if (w == "hood") role.part = BodyPart::kHead;

@@ -43,7 +43,7 @@ std::vector<std::string> name_words(std::string_view name);
 /// pocket) as in "left_btorso", "lbsleeve", "sleeve_b"; a sleeve when a word
 /// contains "sleeve" (or is "slv"); a trouser leg when one is "pant", "pants",
 /// "trouser", "trousers", "leg" or "legs" (a skirt's "left" panel is no leg);
-/// a band for "wb", "waistband", "band", "cuff", "collar", "belt"; the body's
+/// a band for "wb", "waistband", "band", "cuff", "collar", "belt", "binding"; the body's
 /// left for "left", "l" or a leading "l" before a part ("lbsleeve",
 /// "lfront"), right likewise. A sleeve or leg of no named side has no part.
 PieceRole piece_role(std::string_view name);

@@ -8,6 +8,7 @@ toile_module(pattern
           pattern/json_reader.cpp pattern/pattern_json.cpp pattern/garmentcode.cpp
           pattern/pattern_file.cpp pattern/dxf_document.cpp pattern/dxf_aama.cpp
           pattern/dxf_aama_writer.cpp pattern/dxf_geometry.cpp
-          pattern/cloth_nodes.cpp pattern/freesewing.cpp
+          pattern/cloth_nodes.cpp pattern/freesewing.cpp pattern/auto_sew.cpp
+          pattern/auto_sew_edges.cpp
   DEPENDS toile_base toile_geometry Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPENDS pugixml::pugixml)
