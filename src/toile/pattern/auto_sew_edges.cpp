@@ -308,10 +308,10 @@ std::vector<Vec2> densified(const std::vector<Vec2>& outline, double step) {
 }  // namespace auto_sew_detail
 
 using auto_sew_detail::arc_lengths;
-using auto_sew_detail::point_at;
 using auto_sew_detail::kCornerDeg;
 using auto_sew_detail::kCornerMergeCm;
 using auto_sew_detail::kCornerWindowCm;
+using auto_sew_detail::point_at;
 
 std::vector<NamedEdge> edges_or_corners(const Piece& piece) {
   if (!piece.edges.empty()) return piece.edges;
@@ -337,13 +337,7 @@ std::vector<NamedEdge> edges_or_corners(const Piece& piece) {
     });
     if (!near) corners.push_back(i);
   }
-  std::sort(corners.begin(), corners.end());
-  std::vector<NamedEdge> edges;
-  if (corners.size() < 2) return edges;
-  for (std::size_t k = 0; k < corners.size(); ++k) {
-    edges.push_back({"e" + std::to_string(k + 1), {corners[k], corners[(k + 1) % corners.size()]}});
-  }
-  return edges;
+  return edges_between(std::move(corners));
 }
 
 }  // namespace toile

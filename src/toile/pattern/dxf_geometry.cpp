@@ -168,14 +168,7 @@ std::vector<NamedEdge> edges_at(const std::vector<Vec2>& outline,
     }
     if ((outline[static_cast<std::size_t>(best)] - t).norm() <= kJoinCm) corners.push_back(best);
   }
-  std::sort(corners.begin(), corners.end());
-  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-  std::vector<NamedEdge> edges;
-  if (corners.size() < 2) return edges;
-  for (std::size_t k = 0; k < corners.size(); ++k) {
-    edges.push_back({"e" + std::to_string(k + 1), {corners[k], corners[(k + 1) % corners.size()]}});
-  }
-  return edges;
+  return edges_between(std::move(corners));
 }
 
 }  // namespace toile

@@ -51,6 +51,17 @@ Piece grid_piece(const std::string& name, double spacing_cm,
   return p;
 }
 
+std::vector<NamedEdge> edges_between(std::vector<int> corners) {
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  std::vector<NamedEdge> edges;
+  if (corners.size() < 2) return edges;
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    edges.push_back({"e" + std::to_string(k + 1), {corners[k], corners[(k + 1) % corners.size()]}});
+  }
+  return edges;
+}
+
 std::vector<Vec2> span_points(const Piece& piece, OutlineSpan span) {
   const int n = static_cast<int>(piece.outline.size());
   std::vector<Vec2> pts;

@@ -152,6 +152,11 @@ struct Pattern {
 Piece grid_piece(const std::string& name, double spacing_cm,
                  const std::vector<std::array<int, 2>>& selected);
 
+/// Edges e1, e2, … between consecutive corners (outline vertex indices, in
+/// any order, repeats ignored), the last back round to the first; none for
+/// fewer than two corners.
+std::vector<NamedEdge> edges_between(std::vector<int> corners);
+
 /// The outline points of a span, in order, both ends included.
 std::vector<Vec2> span_points(const Piece& piece, OutlineSpan span);
 
