@@ -123,7 +123,8 @@ class BlockReader {
     if (e.type == "POLYLINE") {
       for (const DxfEntity& v : e.vertices) p.points.push_back(point(v, 10));
     } else {  // LWPOLYLINE: its vertices are repeated 10/20 groups
-      std::optional<double> x;
+      double x = 0;
+      bool has_x = false;
       for (const DxfGroup& g : e.groups) {
         const auto cm = [&] {
           if (std::abs(dxf_number(g, file_, e.type)) > kFarthest) {
@@ -134,9 +135,10 @@ class BlockReader {
         };
         if (g.code == 10) {
           x = cm();
-        } else if (g.code == 20 && x) {
-          p.points.push_back(placement_.apply(Vec2(*x, cm())));
-          x.reset();
+          has_x = true;
+        } else if (g.code == 20 && has_x) {
+          p.points.push_back(placement_.apply(Vec2(x, cm())));
+          has_x = false;
         }
       }
     }
