@@ -28,6 +28,9 @@ struct Polyline {
 std::vector<Vec2> chain_loop(std::vector<Polyline> segments, const std::string& what,
                              const std::string& where, std::vector<std::string>& notes);
 
+/// The distance from p to the line through a and b (a ≠ b).
+double distance_to_line(const Vec2& p, const Vec2& a, const Vec2& b);
+
 /// A half piece unfolded about its mirror (fold) line a–b: the outline off
 /// the line, then its reflection back; notches (angles mirrored), drill
 /// holes, internal lines and `turn_points` reflected too. False, leaving
