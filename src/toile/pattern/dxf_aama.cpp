@@ -119,7 +119,14 @@ class BlockReader {
       p.points = {point(e, 10), point(e, 11)};
       return p;
     }
-    p.closed = (static_cast<int>(e.number(70, file_).value_or(0)) & 1) != 0;
+    // Group 70 holds flags, a whole number (bit 1: closed).
+    const double flags = e.number(70, file_).value_or(0);
+    if (!(flags >= 0 && flags <= 65535) || flags != std::floor(flags)) {
+      throw InputError(file_ + ":" + std::to_string(e.find(70)->line) + ": group 70 of a " +
+                       e.type + " holds its flags, a whole number from 0 to 65535, not " +
+                       e.find(70)->value);
+    }
+    p.closed = (static_cast<int>(flags) & 1) != 0;
     if (e.type == "POLYLINE") {
       for (const DxfEntity& v : e.vertices) p.points.push_back(point(v, 10));
     } else {  // LWPOLYLINE: its vertices are repeated 10/20 groups

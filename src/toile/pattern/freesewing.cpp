@@ -1,8 +1,10 @@
 #include "toile/pattern/freesewing.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -78,7 +80,9 @@ std::optional<std::pair<Vec2, Vec2>> ends_of(const char* d) {
   static const std::regex number(R"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)");
   std::vector<double> v;
   for (std::cregex_iterator it(d, d + std::strlen(d), number), end; it != end; ++it) {
-    v.push_back(std::stod(it->str()));
+    const double x = std::strtod(it->str().c_str(), nullptr);  // no throw: HUGE_VAL
+    if (!std::isfinite(x) || std::abs(x) > 1e7) return std::nullopt;
+    v.push_back(x);
   }
   if (v.size() < 4) return std::nullopt;
   return std::pair{to_cm({v[0], v[1]}), to_cm({v[v.size() - 2], v[v.size() - 1]})};
@@ -103,7 +107,12 @@ PartMarks marks_of(const pugi::xml_node& group) {
   }
   std::string text;
   for (const pugi::xpath_node& x : group.select_nodes(".//text()")) text += x.node().value();
-  if (std::smatch s; std::regex_search(text, s, cut)) m.cut = std::max(1, std::stoi(s[1]));
+  if (std::smatch s; std::regex_search(text, s, cut)) {
+    const std::string count = s[1];
+    int n = 1;
+    std::from_chars(count.data(), count.data() + count.size(), n);  // too many digits: 1
+    m.cut = std::clamp(n, 1, 100);
+  }
   return m;
 }
 
