@@ -70,7 +70,7 @@ struct Split {
 // end (the long edge's split points meet both), up to a quarter longer than
 // `limit` cm in all.
 void chains(const std::vector<Edge>& edges, const std::vector<bool>& used, const Meetings& met,
-            int not_piece, double limit, std::vector<int>& chain, double length,
+            int not_piece, int side, double limit, std::vector<int>& chain, double length,
             const std::function<void(const std::vector<int>&, double)>& visit) {
   if (chain.size() >= 2) visit(chain, length);
   if (chain.size() >= 12) return;
@@ -78,14 +78,23 @@ void chains(const std::vector<Edge>& edges, const std::vector<bool>& used, const
   for (std::size_t k = 0; k < edges.size(); ++k) {
     const Edge& x = edges[k];
     if (used[k] || x.hem || x.piece == not_piece || length + x.length > 1.25 * limit ||
+        x.body_side * side < 0 ||
         std::find(chain.begin(), chain.end(), static_cast<int>(k)) != chain.end() ||
         !met.count({{last.piece, last.edge.span.from}, {x.piece, x.edge.span.to}})) {
       continue;
     }
     chain.push_back(static_cast<int>(k));
-    chains(edges, used, met, not_piece, limit, chain, length + x.length, visit);
+    chains(edges, used, met, not_piece, side, limit, chain, length + x.length, visit);
     chain.pop_back();
   }
+}
+
+// Whether a piece's vertex ends an edge beside its hem (a side seam's top).
+bool side_seam_ends_at(const std::vector<Edge>& edges, int piece, int vertex) {
+  return std::any_of(edges.begin(), edges.end(), [&](const Edge& e) {
+    return e.piece == piece && e.beside_hem &&
+           (e.edge.span.from == vertex || e.edge.span.to == vertex);
+  });
 }
 
 Split best_split(const Garment& g, const std::vector<Edge>& edges, const std::vector<bool>& used,
@@ -100,7 +109,17 @@ Split best_split(const Garment& g, const std::vector<Edge>& edges, const std::ve
     const Piece& p = g.pieces[static_cast<std::size_t>(long_edge.piece)];
     const auto visit = [&](const std::vector<int>& chain, double length) {
       const double ratio = length / long_edge.length;
-      const double confidence = 0.9 * std::exp(-std::pow((1.0 - ratio) / spread, 2));
+      double confidence = 0.9 * std::exp(-std::pow((1.0 - ratio) / spread, 2));
+      // A cap's top meets the shoulder: split where a side seam ends
+      // (under the arm), it would go in turned half round.
+      if (long_edge.sleeve) {
+        for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+          if (side_seam_ends_at(edges, edges[static_cast<std::size_t>(chain[i])].piece,
+                                edges[static_cast<std::size_t>(chain[i])].edge.span.from)) {
+            confidence *= 0.4;
+          }
+        }
+      }
       if (confidence <= best.confidence) return;
       // The split points, in order along the long edge.
       std::vector<int> at{long_edge.edge.span.from};
@@ -128,9 +147,14 @@ Split best_split(const Garment& g, const std::vector<Edge>& edges, const std::ve
       }
     };
     for (std::size_t x = 0; x < edges.size(); ++x) {
-      if (used[x] || x == e || edges[x].hem || edges[x].piece == long_edge.piece) continue;
+      // A left sleeve into the left armhole.
+      if (used[x] || x == e || edges[x].hem || edges[x].piece == long_edge.piece ||
+          edges[x].body_side * long_edge.body_side < 0) {
+        continue;
+      }
       std::vector<int> chain{static_cast<int>(x)};
-      chains(edges, used, met, long_edge.piece, long_edge.length, chain, edges[x].length, visit);
+      chains(edges, used, met, long_edge.piece, long_edge.body_side, long_edge.length, chain,
+             edges[x].length, visit);
     }
   }
   return best;

@@ -109,6 +109,18 @@ Edge make_edge(const Garment& g, int piece_index, const NamedEdge& e) {
   out.sleeve = role.sleeve;
   out.leg = role.leg;
   out.band = role.band;
+  if (role.sleeve) {
+    out.body_side = role.left_right.value_or(0);
+  } else if (!role.band) {  // a band goes round
+    double left = 1e300, right = -1e300;
+    for (const Vec2& v : p.outline) left = std::min(left, v.x()), right = std::max(right, v.x());
+    const double middle = 0.5 * (left + right), across = right - left;
+    double mean = 0;
+    for (const Complex& z : out.samples) mean += std::real(z) / kSamples;
+    if (std::abs(mean - middle) > 0.2 * across) {
+      out.body_side = (mean > middle ? 1 : -1) * (p.side == PieceSide::kBack ? -1 : 1);
+    }
+  }
   std::vector<double> s{0.0};
   for (std::size_t i = 1; i < pts.size(); ++i) s.push_back(s.back() + (pts[i] - pts[i - 1]).norm());
   for (const Notch& n : p.notches) {
@@ -196,6 +208,7 @@ bool may_sew(const Edge& e, const Edge& f) {
   if (e.hem || f.hem) return false;
   if (e.piece != f.piece) {
     if ((e.sleeve && f.sleeve) || (e.band && f.band)) return false;
+    if (e.body_side * f.body_side < 0 && (e.sleeve || f.sleeve)) return false;  // across the body
     return !(e.sleeve && e.beside_hem) && !(f.sleeve && f.beside_hem);
   }
   if (is_dart(e, f)) return true;

@@ -27,6 +27,11 @@ struct Edge {
   bool sleeve = false, leg = false, band = false;  ///< the piece's role (piece_role)
   bool beside_hem = false;                         ///< starts or ends where the piece's hem does
   bool short_end = false;  ///< under 30% of its piece's longest edge (a band's end)
+  /// The side of the body it lies on: +1 the left, −1 the right, 0 either:
+  /// a sleeve's by its name; another piece's edge by where it lies across
+  /// the piece (seen from outside, a front's +x is the body's left, a back's
+  /// its right), when clear of the middle; 0 for a band, which goes round.
+  int body_side = 0;
 };
 
 std::vector<double> arc_lengths(const std::vector<Vec2>& outline);
