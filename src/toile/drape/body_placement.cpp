@@ -299,11 +299,36 @@ bool has_word(const Piece& piece, std::initializer_list<std::string_view> words)
   return false;
 }
 
+// Whether a piece hangs from shoulder seams: sewn to another piece (not a
+// band) along an edge in the top fifth of it that runs across it (over 45°
+// from its up), as a sleeveless top's shoulders; a skirt's sides run down.
+bool sewn_at_the_shoulders(const Garment& garment, const Piece& piece) {
+  double low = 1e300, high = -1e300;
+  for (const Vec2& v : piece.outline) low = std::min(low, v.y()), high = std::max(high, v.y());
+  for (const Seam& s : garment.seams) {
+    for (const auto& [side, other] : {std::pair{&s.a, &s.b}, std::pair{&s.b, &s.a}}) {
+      const Piece* partner = garment.find_piece(other->piece);
+      if (side->piece != piece.name || !partner || partner == &piece ||
+          piece_role(partner->name).band) {
+        continue;
+      }
+      const std::vector<Vec2> pts = span_points(piece, side->span);
+      const Vec2 chord = pts.back() - pts.front();
+      const bool across = std::abs(chord.y()) < std::abs(chord.x());
+      const bool top = std::all_of(
+          pts.begin(), pts.end(), [&](const Vec2& v) { return v.y() > high - 0.2 * (high - low); });
+      if (across && top) return true;
+    }
+  }
+  return false;
+}
+
 // From the piece's name, for a piece with no arrangement: a sleeve round
 // its arm from the shoulder; a skirt, trouser leg or waistband with its top
 // at the waist; a hood with its top a head above the neck; any other piece
 // a bodice with its top at the shoulders' height when the garment has
-// sleeves or its name says so, else (the front of a skirt) at the waist. A
+// sleeves, its name says so or it hangs from shoulder seams, else (the front
+// of a skirt) at the waist. A
 // left or right half lies on its half of the body.
 PieceArrangement arrangement_from_role(const Garment& garment, const Piece& piece,
                                        std::vector<std::string>& notes) {
@@ -328,7 +353,7 @@ PieceArrangement arrangement_from_role(const Garment& garment, const Piece& piec
     if (has_word(piece, {"hood"})) {
       a.top_at = "head_top";
       said = "a hood, its top at the top of the head";
-    } else if (!lower && (sleeves || bodice)) {
+    } else if (!lower && (sleeves || bodice || sewn_at_the_shoulders(garment, piece))) {
       a.top_at = "neck_shoulder";
       said = "a bodice, its top at the shoulders";
     } else {
