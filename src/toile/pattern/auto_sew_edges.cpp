@@ -343,7 +343,8 @@ std::vector<NamedEdge> edges_or_corners(const Piece& piece) {
   std::sort(candidates.rbegin(), candidates.rend());
   std::vector<int> corners;
   const double perimeter = s.back();
-  for (const auto& [turn, i] : candidates) {
+  for (const auto& candidate : candidates) {
+    const int i = candidate.second;
     const bool near = std::any_of(corners.begin(), corners.end(), [&](int c) {
       const double d = std::abs(s[static_cast<std::size_t>(i)] - s[static_cast<std::size_t>(c)]);
       return std::min(d, perimeter - d) < kCornerMergeCm;
