@@ -1,6 +1,7 @@
 #include "toile/pattern/dxf_aama.hpp"
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -345,6 +346,19 @@ TEST(DxfAama, TheWriterHoldsOneStyleInEachSizeOnce) {
   EXPECT_THROW(dxf_aama_text({a, c}), OutputError);
   EXPECT_THROW(dxf_aama_text({a, a}), OutputError);
   EXPECT_THROW(dxf_aama_text({}), OutputError);
+  // Sized and unsized together: the unsized would come back in the sample size.
+  Garment unsized = a;
+  unsized.size.clear();
+  EXPECT_THROW(dxf_aama_text({a, unsized}), OutputError);
+  // A text that would not read back as it is.
+  Garment broken = a;
+  broken.pieces[0].name = "front\nleft";
+  EXPECT_THROW(dxf_aama_text({broken}), OutputError);
+  broken.pieces[0].name = "front ";
+  EXPECT_THROW(dxf_aama_text({broken}), OutputError);
+  broken = a;
+  broken.pieces[0].outline[1].x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(dxf_aama_text({broken}), OutputError);
 }
 
 // ---- the shared files (../shared/data/patterns/dxf, MANIFEST.md) --------------

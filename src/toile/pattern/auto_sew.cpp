@@ -247,7 +247,8 @@ void continue_seams(AutoSewing& out, const std::vector<Edge>& edges, double min_
                                       : turn_between(e, edges[static_cast<std::size_t>(sa)]);
       const double straight_b = a_end ? turn_between(f, edges[static_cast<std::size_t>(sb)])
                                       : turn_between(edges[static_cast<std::size_t>(sb)], f);
-      if (straight_a > 35.0 || straight_b > 35.0 || !may_sew(e, f) || e.sleeve != f.sleeve)
+      if (straight_a > 35.0 || straight_b > 35.0 || !may_sew(e, f) || e.sleeve != f.sleeve ||
+          e.length < kMinEdgeCm || f.length < kMinEdgeCm)
         continue;
       const double ratio = std::min(e.length, f.length) / std::max(e.length, f.length);
       const double confidence = 0.9 * std::exp(-std::pow((1.0 - ratio) / 0.3, 2));
@@ -274,6 +275,7 @@ void continue_seams(AutoSewing& out, const std::vector<Edge>& edges, double min_
 void keep_openings(AutoSewing& out, const std::vector<Edge>& edges, std::vector<bool>& used,
                    Meetings& met) {
   const Garment& g = out.garment;
+  const std::vector<Seam>& own_seams = g.seams;  // the garment's own, not yet the chosen
   for (bool removed = true; removed;) {
     removed = false;
     std::vector<std::size_t> order(out.chosen.size());
@@ -283,6 +285,7 @@ void keep_openings(AutoSewing& out, const std::vector<Edge>& edges, std::vector<
     });
     for (std::size_t k : order) {
       Meetings others;
+      for (const Seam& own_seam : own_seams) add_meetings(g, own_seam, others);
       for (std::size_t m = 0; m < out.chosen.size(); ++m) {
         if (m != k) add_meetings(g, out.chosen[m].seam, others);
       }
@@ -314,7 +317,10 @@ AutoSewing sew_automatically(const Garment& garment, double min_confidence) {
     Piece& p = out.garment.pieces[k];
     // A band is split where it meets the seams it goes past: a point every
     // centimetre along its straight sides to split at.
-    if (p.edges.empty() && piece_role(p.name).band) p.outline = densified(p.outline, 1.0);
+    const bool sewn = std::any_of(garment.seams.begin(), garment.seams.end(), [&](const Seam& s) {
+      return s.a.piece == p.name || s.b.piece == p.name;
+    });
+    if (p.edges.empty() && !sewn && piece_role(p.name).band) p.outline = densified(p.outline, 1.0);
     p.edges = edges_or_corners(p);
     for (const NamedEdge& e : p.edges) {
       if (span_length(p, e.span) > 0)

@@ -157,7 +157,7 @@ Fit fit(const Edge& e, const Edge& f, bool mirror) {
     grain = std::conj(grain);
   }
   const Complex span = w.back() - w.front();
-  if (std::abs(span) < 1e-9 || e.length < 1e-9) return {};
+  if (std::abs(span) < 1e-9 || std::abs(e.samples.back() - e.samples.front()) < 1e-9) return {};
   const Complex a = (e.samples.back() - e.samples.front()) / span;
   const Complex b = e.samples.front() - a * w.front();
   Fit out;

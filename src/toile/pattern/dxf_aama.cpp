@@ -1,6 +1,7 @@
 #include "toile/pattern/dxf_aama.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -76,11 +77,16 @@ struct UnitScale {
     if (over != 10.0) return (*this)(v);
     std::string text = trimmed(g.value);
     if (const std::size_t e = text.find_first_of("eE"); e != std::string::npos) {
-      text = text.substr(0, e) + "e" + std::to_string(std::stoi(text.substr(e + 1)) - 1);
+      // The exponent of a finite number: bounded, but it may be written long.
+      long long exponent = 0;
+      const char* from = text.data() + e + 1 + (text[e + 1] == '+' ? 1 : 0);
+      const auto [end, ec] = std::from_chars(from, text.data() + text.size(), exponent);
+      if (ec != std::errc() || v == 0) return v / over;  // 0e999…: plain division
+      text = text.substr(0, e) + "e" + std::to_string(exponent - 1);
     } else {
       text += "e-1";
     }
-    double cm = 0;
+    double cm = v / over;
     const char* begin = text.data() + (text.front() == '+' ? 1 : 0);
     std::from_chars(begin, text.data() + text.size(), cm);
     return cm;
@@ -114,7 +120,6 @@ class BlockReader {
 
   Polyline polyline(const DxfEntity& e) const {
     Polyline p;
-    p.line = e.line;
     if (e.type == "LINE") {
       p.points = {point(e, 10), point(e, 11)};
       return p;
@@ -326,15 +331,16 @@ Piece make_piece(const BlockContent& c, const std::string& where, std::vector<st
   std::vector<Vec2> turn_points = c.turn_points;
   if (c.mirror) {
     const Vec2 a = c.mirror->first, b = c.mirror->second;
-    std::vector<Vec2> no_points;
-    const bool cut_ok = p.cut_outline.empty() || [&] {
-      Piece cut;
-      cut.outline = p.cut_outline;
-      if (!unfold(cut, no_points, a, b)) return false;
+    // Both the outline and the cut line, or neither.
+    std::vector<Vec2> no_points, unfolded_turns = turn_points;
+    Piece whole = p, cut;
+    cut.outline = p.cut_outline;
+    if ((a - b).norm() > 0 && unfold(whole, unfolded_turns, a, b) &&
+        (cut.outline.empty() || unfold(cut, no_points, a, b))) {
+      p = std::move(whole);
       p.cut_outline = cut.outline;
-      return true;
-    }();
-    if ((a - b).norm() == 0 || !cut_ok || !unfold(p, turn_points, a, b)) {
+      turn_points = std::move(unfolded_turns);
+    } else {
       notes.push_back(where +
                       ": the mirror line (layer 6) does not run along the boundary, so "
                       "the piece was not unfolded");

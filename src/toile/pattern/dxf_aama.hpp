@@ -25,7 +25,7 @@ struct DxfPattern {
   std::string units_stated;  ///< "METRIC", "ENGLISH", "$INSUNITS 4", …; empty when none
   std::string encoding;      ///< how its text was decoded (DxfDocument::encoding)
   /// What was guessed or left out (a unit that did not fit the pieces'
-  /// sizes, a sew line that does not close, grading rules, …), for the user.
+  /// sizes, a sew line that does not close, …), for the user.
   std::vector<std::string> notes;
 };
 

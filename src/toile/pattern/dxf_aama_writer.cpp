@@ -1,6 +1,8 @@
 // DXF-AAMA out (docs/formats/dxf-aama.md): R12 ASCII, one block per piece and
 // size, METRIC (mm), in the layers parse_dxf_aama() reads.
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -62,8 +64,21 @@ class DxfWriter {
   }
   // A length in cm as mm: its shortest round-trip decimal with the point
   // moved one place, so no rounding (the reader moves it back).
-  void length(int code, double cm) { group(code, times_ten(cm)); }
+  void length(int code, double cm) {
+    if (!std::isfinite(cm))
+      throw OutputError("cannot write a length of " + std::to_string(cm) + " cm");
+    group(code, times_ten(cm));
+  }
+  // A text as its own value line, read back as written: no line breaks or
+  // other control characters, no spaces at the ends (the reader trims them).
   void text(const std::string& layer, const std::string& value, const Vec2& at) {
+    const bool control = std::any_of(value.begin(), value.end(),
+                                     [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+    if (control || (!value.empty() && (std::isspace(static_cast<unsigned char>(value.front())) ||
+                                       std::isspace(static_cast<unsigned char>(value.back()))))) {
+      throw OutputError("cannot write the text '" + value +
+                        "' to DXF: a control character or a space at its end would not read back");
+    }
     group(0, "TEXT");
     group(8, layer);
     point(at);
@@ -110,7 +125,7 @@ const char* notch_layer(NotchKind kind) {
   return "4";
 }
 
-// A block name DXF accepts (no <>/\":;?*|=` or spaces at the ends), unique.
+// A block name DXF accepts (none of <>/\":;?*|=`), unique.
 std::string block_name(const std::string& piece, const std::string& size,
                        std::set<std::string>& taken) {
   std::string base;
@@ -173,6 +188,11 @@ void check_sizes_of_one_style(const std::vector<Garment>& sizes) {
       throw OutputError("DXF-AAMA holds one style, but the pattern has garments '" +
                         sizes.front().name + "' and '" + g.name + "'; write one at a time");
     }
+    if (g.size.empty() != sizes.front().size.empty()) {
+      throw OutputError("garment '" + g.name +
+                        "' is given with and without a size; a DXF-AAMA "
+                        "file's unsized pieces are read as its sample size");
+    }
     if (!seen.insert(g.size).second) {
       throw OutputError("garment '" + g.name + "' is given twice in size '" + g.size +
                         "'; a DXF-AAMA file holds each size once");
@@ -196,7 +216,7 @@ void list_dropped(const std::vector<Garment>& sizes, std::vector<std::string>& d
     if (n > 0) dropped.push_back(std::to_string(n) + " " + what);
   };
   add(seams, "seam(s)");
-  add(edges, "edge name(s) (their ends are kept as turn points)");
+  add(edges, "edge name(s) (their ends kept as turn points, but on pieces with a cut line)");
   add(placed, "piece placement(s) on the body");
   add(constraints, "constraint point(s)");
   if (fabric) dropped.push_back("the garment's fabric and the body it was placed for");

@@ -2,6 +2,7 @@
 
 #include <iconv.h>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <memory>
@@ -124,7 +125,12 @@ std::string choose_encoding(std::string_view bytes, const std::vector<RawGroup>&
   for (std::size_t k = 0; k + 1 < groups.size(); ++k) {
     if (groups[k].code == 9 && groups[k].value == "$DWGCODEPAGE") {
       const std::string name = iconv_name(groups[k + 1].value);
-      if (decode("\xe9", name) || name == "GBK") return name;
+      // A code page iconv knows.
+      if (const iconv_t cd = iconv_open("UTF-8", name.c_str());
+          cd != reinterpret_cast<iconv_t>(-1)) {
+        iconv_close(cd);
+        return name;
+      }
     }
   }
   for (const RawGroup& g : groups) {
@@ -183,7 +189,7 @@ class Parser {
   }
   DxfGroup cooked(const RawGroup& g) const {
     std::optional<std::string> text = decode(g.value, encoding_);
-    if (!text) text = decode(g.value, "CP1252");  // a stray byte: keep what can be read
+    if (!text) text = decode(g.value, "ISO-8859-1");  // a stray byte: every byte reads
     return {g.code, text ? *text : std::string(), g.line};
   }
 

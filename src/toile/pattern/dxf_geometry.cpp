@@ -59,7 +59,8 @@ std::vector<Vec2> chain_loop(std::vector<Polyline> segments, const std::string& 
   std::vector<bool> used(segments.size(), false);
   std::vector<Vec2> loop = segments.front().points;
   used[0] = true;
-  for (;;) {
+  // Until the chain comes back to where it started.
+  while (loop.size() < 3 || (loop.front() - loop.back()).norm() > kJoinCm) {
     int best = -1;
     bool reversed = false;
     double best_gap = kJoinCm;

@@ -16,7 +16,6 @@ inline constexpr double kJoinCm = 0.05;
 struct Polyline {
   std::vector<Vec2> points;  ///< cm
   bool closed = false;
-  int line = 0;  ///< in its file
 };
 
 /// Segments joined end to end into one closed loop (cm), either way round

@@ -9,7 +9,6 @@
 #include <limits>
 #include <map>
 #include <optional>
-#include <regex>
 
 #include <nlohmann/json.hpp>
 #include <pugixml.hpp>
@@ -77,20 +76,37 @@ struct PartMarks {
 // The first and last point of an SVG path's `d` (FreeSewing writes M and L
 // with absolute coordinates for its fold and grain lines).
 std::optional<std::pair<Vec2, Vec2>> ends_of(const char* d) {
-  static const std::regex number(R"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)");
+  // Its numbers, read one after another (no regex: a long run of digits
+  // would recurse as deep as it is long).
   std::vector<double> v;
-  for (std::cregex_iterator it(d, d + std::strlen(d), number), end; it != end; ++it) {
-    const double x = std::strtod(it->str().c_str(), nullptr);  // no throw: HUGE_VAL
+  for (const char* at = d; *at;) {
+    char* end = nullptr;
+    const double x = std::strtod(at, &end);  // no throw: HUGE_VAL
+    if (end == at) {
+      ++at;  // a command letter, a comma, a space
+      continue;
+    }
     if (!std::isfinite(x) || std::abs(x) > 1e7) return std::nullopt;
     v.push_back(x);
+    at = end;
   }
   if (v.size() < 4) return std::nullopt;
   return std::pair{to_cm({v[0], v[1]}), to_cm({v[v.size() - 2], v[v.size() - 1]})};
 }
 
+// The N of "plugin-annotations:cut,N" in a part's text, 1 when none.
+int cut_count(const std::string& text) {
+  constexpr std::string_view kCut = "plugin-annotations:cut,";
+  const std::size_t at = text.find(kCut);
+  if (at == std::string::npos) return 1;
+  int n = 1;
+  const char* from = text.data() + at + kCut.size();
+  std::from_chars(from, text.data() + text.size(), n);  // no digits, too many: 1
+  return std::clamp(n, 1, 100);
+}
+
 PartMarks marks_of(const pugi::xml_node& group) {
   PartMarks m;
-  static const std::regex cut(R"(plugin-annotations:cut,(\d+))");
   for (const pugi::xpath_node& x : group.select_nodes(".//use")) {
     const std::string href = x.node().attribute("xlink:href").value();
     if (href == "#notch" || href == "#bnotch") {
@@ -107,12 +123,7 @@ PartMarks marks_of(const pugi::xml_node& group) {
   }
   std::string text;
   for (const pugi::xpath_node& x : group.select_nodes(".//text()")) text += x.node().value();
-  if (std::smatch s; std::regex_search(text, s, cut)) {
-    const std::string count = s[1];
-    int n = 1;
-    std::from_chars(count.data(), count.data() + count.size(), n);  // too many digits: 1
-    m.cut = std::clamp(n, 1, 100);
-  }
+  m.cut = cut_count(text);
   return m;
 }
 
@@ -157,7 +168,14 @@ std::vector<Piece> part_pieces(const std::string& part, const JsonValue& paths,
   Piece p;
   p.name = part.substr(part.find('.') == std::string::npos ? 0 : part.find('.') + 1);
   p.side = piece_role(p.name).side;
-  if (const auto seam = paths.find("seam")) p.outline = path_points(*seam);
+  if (const auto seam = paths.find("seam")) {
+    bool closed = false;
+    p.outline = path_points(*seam, &closed);
+    if (!closed && p.outline.size() >= 3) {
+      notes.push_back(name + ": part '" + part +
+                      "': its seam path does not close; closed straight");
+    }
+  }
   if (const auto sa = paths.find("sa")) {
     // A cut line all round: closed, or from the fold back to it.
     bool closed = false;
@@ -207,7 +225,8 @@ std::vector<Piece> part_pieces(const std::string& part, const JsonValue& paths,
   Piece left = mirrored(p);
   p.name += " right";
   left.name += " left";
-  p.quantity = left.quantity = marks.cut / 2;
+  p.quantity = (marks.cut + 1) / 2;  // an odd count: the one more as drawn
+  left.quantity = marks.cut / 2;
   return {p, left};
 }
 
