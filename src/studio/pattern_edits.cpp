@@ -30,6 +30,7 @@ void move_piece(Garment& garment, int index, const Vec2& delta_cm) {
   if (p.translation_cm)
     *p.translation_cm -= *own_position_cm(p, delta_cm) - *own_position_cm(p, Vec2::Zero());
   for (Vec2& v : p.outline) v += delta_cm;
+  map_marks(p, [&](const Vec2& v) { return Vec2(v + delta_cm); });
   for (ConstraintPoint& c : garment.constraints)
     if (c.piece == p.name) c.point_cm += delta_cm;
 }
@@ -43,6 +44,9 @@ void mirror_piece(Garment& garment, int index) {
   std::vector<Vec2> out(p.outline.rbegin(), p.outline.rend());
   for (Vec2& v : out) v.x() = 2 * cx - v.x();
   p.outline = std::move(out);
+  map_marks(p, [cx](const Vec2& v) { return Vec2(2 * cx - v.x(), v.y()); });
+  std::reverse(p.cut_outline.begin(), p.cut_outline.end());  // counter-clockwise again
+  for (Notch& notch : p.notches) notch.angle_deg = 180.0 - notch.angle_deg;
   // Vertex i is now n − 1 − i, and a span from→to runs (n−1−to)→(n−1−from).
   const auto flip = [n](OutlineSpan s) { return OutlineSpan{n - 1 - s.to, n - 1 - s.from}; };
   for (NamedEdge& e : p.edges) e.span = flip(e.span);
@@ -86,6 +90,7 @@ int duplicate_piece(Garment& garment, int index) {
   for (const Vec2& v : copy.outline) box.extend(v);
   const double shift = std::ceil(box.sizes().x() + 4.0);
   for (Vec2& v : copy.outline) v.x() += shift;
+  map_marks(copy, [shift](const Vec2& v) { return Vec2(v.x() + shift, v.y()); });
   garment.pieces.push_back(std::move(copy));
   return static_cast<int>(garment.pieces.size()) - 1;
 }

@@ -171,6 +171,20 @@ class StudioPatternTest : public QObject {
                Vec2(50 - before[before.size() - 1 - i].x(), before[before.size() - 1 - i].y()));
     QVERIFY(g.seams[0].same_direction);
     QVERIFY(outline_area(g.pieces[0].outline) > 0);
+    // The marks a pattern maker's file carries go with the piece.
+    Piece& marked = g.pieces[0];
+    marked.cut_outline = {{9, 9}, {41, 9}, {41, 61}, {9, 61}};
+    marked.notches = {{{10, 30}, 180, NotchKind::kSlit, 0, 0}};
+    marked.drill_holes = {{20, 20}};
+    mirror_piece(g, 0);
+    QCOMPARE(g.pieces[0].notches[0].at_cm, Vec2(40, 30));
+    QCOMPARE(g.pieces[0].notches[0].angle_deg, 0.0);
+    QCOMPARE(g.pieces[0].drill_holes[0], Vec2(30, 20));
+    QVERIFY(outline_area(g.pieces[0].cut_outline) > 0);
+    move_piece(g, 0, {5, -2});
+    QCOMPARE(g.pieces[0].drill_holes[0], Vec2(35, 18));
+    QCOMPARE(g.pieces[0].cut_outline[0].y(), 59.0);
+    mirror_piece(g, 0);  // back as it was, moved
     const int copy = duplicate_piece(g, 1);
     QCOMPARE(g.pieces[static_cast<std::size_t>(copy)].name, std::string("piece_2_copy"));
     QCOMPARE(g.seams.size(), 1u);

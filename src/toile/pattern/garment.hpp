@@ -86,6 +86,19 @@ struct Piece {
   friend bool operator==(const Piece&, const Piece&) = default;
 };
 
+/// Every point a piece carries besides its outline (its cut line, notches,
+/// internal lines, drill holes) moved by `to` (cm to cm), so they go where
+/// the outline goes.
+template <class Map>
+void map_marks(Piece& p, Map&& to) {
+  for (Vec2& v : p.cut_outline) v = to(v);
+  for (Notch& n : p.notches) n.at_cm = to(n.at_cm);
+  for (auto& line : p.internal_lines) {
+    for (Vec2& v : line) v = to(v);
+  }
+  for (Vec2& v : p.drill_holes) v = to(v);
+}
+
 /// Where the piece's own 3D placement puts an outline point (cm): the
 /// rotation (GarmentCode's XYZ Euler angles: extrinsic x, then y, then z, as
 /// scipy's from_euler("xyz")) applied to (p, 0), then the translation.
