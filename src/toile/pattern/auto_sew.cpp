@@ -168,12 +168,16 @@ Split best_split(const Garment& g, const std::vector<Edge>& edges, const std::ve
 void choose_pairs(AutoSewing& out, const std::vector<Edge>& edges, double min_confidence,
                   std::vector<bool>& used, Meetings& met) {
   const Garment& g = out.garment;
+  // Which pieces are twins, once per pair of pieces (not per pair of edges).
+  const std::size_t n = g.pieces.size();
+  std::vector<char> twin(n * n, 0);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      twin[a * n + b] = twin[b * n + a] = twins(g.pieces[a], g.pieces[b]);
   const auto rank = [&](std::size_t i, std::size_t j) {
-    const int a = edges[i].piece, b = edges[j].piece;
-    return a == b ? 2
-           : twins(g.pieces[static_cast<std::size_t>(a)], g.pieces[static_cast<std::size_t>(b)])
-               ? 1
-               : 0;
+    const auto a = static_cast<std::size_t>(edges[i].piece),
+               b = static_cast<std::size_t>(edges[j].piece);
+    return a == b ? 2 : twin[a * n + b] ? 1 : 0;
   };
   std::vector<std::tuple<int, double, std::size_t, std::size_t, SeamProposal>> pairs;
   for (std::size_t i = 0; i < edges.size(); ++i) {

@@ -219,10 +219,6 @@ class BlockReader {
 
 // ---- units ------------------------------------------------------------------
 
-double cm_per(const std::string& unit) {
-  return unit == "mm" ? 0.1 : unit == "in" ? 2.54 : 1.0;
-}
-
 // The stated unit: AAMA's UNITS text, else $INSUNITS (1 in, 4 mm, 5 cm).
 std::pair<std::string, std::string> stated_unit(const DxfDocument& doc,
                                                 const std::map<std::string, std::string>& style) {
@@ -244,7 +240,7 @@ std::pair<std::string, std::string> stated_unit(const DxfDocument& doc,
 // (nearest 60 cm, a typical large piece), else the stated one (mm if none).
 std::string plausible_unit(const std::string& stated, double largest_extent) {
   const auto fits = [&](const std::string& u) {
-    const double cm = largest_extent * cm_per(u);
+    const double cm = UnitScale(u)(largest_extent);
     return cm >= 10.0 && cm <= 250.0;
   };
   if (!stated.empty() && fits(stated)) return stated;
@@ -252,7 +248,7 @@ std::string plausible_unit(const std::string& stated, double largest_extent) {
   for (const char* u : {"mm", "cm", "in"}) {
     if (!fits(u)) continue;
     const auto off = [&](const std::string& v) {
-      return std::abs(std::log(largest_extent * cm_per(v) / 60.0));
+      return std::abs(std::log(UnitScale(v)(largest_extent) / 60.0));
     };
     if (best.empty() || off(u) < off(best)) best = u;
   }
@@ -449,13 +445,7 @@ DxfPattern parse_dxf_aama(std::string_view bytes, const std::string& name) {
     if (g->find_piece(piece.name)) piece.name += " (" + b.block->name + ")";
     g->pieces.push_back(std::move(piece));
   }
-  for (const Garment& g : out.sizes) {
-    try {
-      validate_garment(g, std::numeric_limits<double>::infinity());
-    } catch (const InputError& e) {
-      throw InputError(name + ": " + e.what());
-    }
-  }
+  validate_garments(out.sizes, name);
   return out;
 }
 

@@ -274,7 +274,7 @@ Pattern import_freesewing(std::string_view parts_json, std::string_view svg_text
     }
     dropped.push_back(line + "; " + std::to_string(mm->j().size()) + " measurements in all)");
   }
-  validate_garment(g, std::numeric_limits<double>::infinity());
+  validate_garments({g}, name);
   if (notes) notes->insert(notes->end(), dropped.begin(), dropped.end());
   return {{g}};
 }

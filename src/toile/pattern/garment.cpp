@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
 
@@ -319,6 +320,16 @@ std::vector<Vec2> flatten_arc(const Vec2& p0, const Vec2& p1, double radius, boo
   }
   pts.push_back(p1);
   return pts;
+}
+
+void validate_garments(const std::vector<Garment>& garments, const std::string& file) {
+  for (const Garment& g : garments) {
+    try {
+      validate_garment(g, std::numeric_limits<double>::infinity());
+    } catch (const InputError& e) {
+      throw InputError(file + ": " + e.what());
+    }
+  }
 }
 
 }  // namespace toile

@@ -236,6 +236,11 @@ SeamCheck check_seam(const Garment& garment, const Seam& seam);
 /// Throws InputError naming the garment, the piece or the seam.
 void validate_garment(const Garment& garment, double tolerance_cm = 1.0);
 
+/// validate_garment() for every garment a file holds, seam lengths left to
+/// check_seam() (a seam may gather a longer side onto a shorter one); the
+/// error names `file` first.
+void validate_garments(const std::vector<Garment>& garments, const std::string& file);
+
 // ---- curved edges ------------------------------------------------------------
 
 /// Points of a quadratic Bézier from p0 to p2 with control c, flattened so

@@ -344,15 +344,7 @@ Pattern parse_pattern_json(std::string_view text, const std::string& name) {
   for (const JsonValue& g : garments.elements("an array of garments")) {
     pattern.garments.push_back(read_garment(g));
   }
-  for (const Garment& g : pattern.garments) {
-    try {
-      // Seam lengths are not compared: a seam may gather a longer side onto
-      // a shorter one (see the format's spec).
-      validate_garment(g, std::numeric_limits<double>::infinity());
-    } catch (const InputError& e) {
-      throw InputError(name + ": " + e.what());
-    }
-  }
+  validate_garments(pattern.garments, name);  // gathers allowed: see the format's spec
   return pattern;
 }
 
